@@ -1,0 +1,23 @@
+"""``python3 -m swarmforage_analysis report STORE --out DIR [--sweep NAME|ID]``.
+
+Exit status: 0 report written; 2 bad input (missing Python package, bad store, unknown sweep,
+bad arguments) with a one-line message on stderr and nothing written; 1 internal error.
+"""
+
+import sys
+
+from swarmforage_analysis.deps import first_missing_package, missing_package_message
+
+
+def main(argv=None):
+    missing = first_missing_package()
+    if missing is not None:
+        print(missing_package_message(*missing), file=sys.stderr)
+        return 2
+    from swarmforage_analysis.cli import run  # imports numpy & co. only after the check
+
+    return run(sys.argv[1:] if argv is None else argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,150 @@
+"""Experiment II style: milestone curves and the final-phase intervals (the paper's Table 2)."""
+
+import numpy as np
+import pandas as pd
+
+from swarmforage_analysis import paper_values, stats
+from swarmforage_analysis.document import Figure, Section, Table
+from swarmforage_analysis.model import (ARENA, COUNT, DISTRIBUTION, ROBOTS, cap_facets,
+                                        constant_value, facet_slug, facet_title, facets,
+                                        milestone_table)
+from swarmforage_analysis.plots import milestone_curves, new_figure
+from swarmforage_analysis.render import save_figure
+
+INTERVALS = (("80_90", 8, 9), ("90_100", 9, 10))  # name, from milestone k, to milestone k
+
+
+def run_milestones(data, done, kind):
+    """Milestone times (done.index x k = 1..10); NaN where a run did not reach a milestone."""
+    table = milestone_table(data.milestones, kind)
+    return table.reindex(done["run_id"]).set_axis(done.index, axis=0)
+
+
+def interval_rows(done, times, design):
+    """Per facet and algorithm: per-run interval durations, then mean/median/sd over runs."""
+    rows = []
+    for facet, group in facets(done, design.cell_columns):
+        for algorithm in design.algorithms:
+            runs = group[group["algorithm"] == algorithm]
+            if runs.empty:
+                continue
+            row = dict(facet, algorithm=algorithm, n_runs=len(runs))
+            for name, start, end in INTERVALS:
+                duration = (times.loc[runs.index, end] - times.loc[runs.index, start]).dropna()
+                row.update({f"n_{name}": len(duration), f"mean_{name}_s": duration.mean(),
+                            f"median_{name}_s": duration.median(),
+                            f"sd_{name}_s": duration.std(ddof=1)})
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _paper_columns(distribution):
+    published = paper_values.TABLE2.get(str(distribution))
+    if published is None:
+        return {}
+    return {"paper_gpfa_80_90_s": published["gpfa_80_90"],
+            "paper_arpc_80_90_s": published["arpc_80_90"],
+            "paper_gpfa_90_100_s": published["gpfa_90_100"],
+            "paper_arpc_90_100_s": published["arpc_90_100"],
+            "paper_endgame_improvement_pct": published["endgame_pct"]}
+
+
+def table2_rows(intervals, done, design):
+    """The paper's Table 2 layout: GPFA vs each ARPC label, means of per-run durations."""
+    arpc_labels = [a for a in design.algorithms if a.startswith("arpc")]
+    rows = []
+    for facet, group in facets(intervals, design.cell_columns):
+        gpfa = group[group["algorithm"] == "gpfa"]
+        for label in arpc_labels:
+            arpc = group[group["algorithm"] == label]
+            if gpfa.empty or arpc.empty:
+                continue
+            g, a = gpfa.iloc[0], arpc.iloc[0]
+            row = dict(facet, arpc_label=label,
+                       gpfa_80_90_mean_s=g["mean_80_90_s"], arpc_80_90_mean_s=a["mean_80_90_s"],
+                       gpfa_90_100_mean_s=g["mean_90_100_s"],
+                       arpc_90_100_mean_s=a["mean_90_100_s"],
+                       endgame_improvement_pct=stats.endgame_improvement_pct(
+                           g["mean_90_100_s"], a["mean_90_100_s"]))
+            distribution = facet.get(DISTRIBUTION, constant_value(done, DISTRIBUTION))
+            row.update(_paper_columns(distribution))
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _curves(group, times, design):
+    curves = {}
+    for algorithm in design.algorithms:
+        runs = group[group["algorithm"] == algorithm]
+        if runs.empty:
+            continue
+        matrix = times.loc[runs.index].to_numpy(dtype=float)
+        fill = np.repeat(runs["sim_time_s"].to_numpy(dtype=float)[:, None], matrix.shape[1], 1)
+        curves[algorithm] = np.where(np.isnan(matrix), fill, matrix)
+    return curves
+
+
+def _curve_figure(group, times, facet, design, out_dir):
+    stem = f"exp2_milestones_{facet_slug(facet)}"
+    fig, ax = new_figure(7.0, 4.5)
+    milestone_curves(ax, _curves(group, times, design), design.algorithms)
+    ax.set_ylabel(f"time to reach the {design.milestone_kind} milestone (s)")
+    ax.set_title(f"{facet_title(facet)} (n = {len(group)} runs)", fontsize=10)
+    save_figure(fig, out_dir, stem)
+    n_missing = int(times.loc[group.index].isna().to_numpy().sum())
+    censored = (f" {n_missing} milestone time(s) were not reached and are drawn at the run's "
+                "sim_time_s (censored)." if n_missing else "")
+    return Figure(stem, f"Experiment II, {facet_title(facet)}: time to reach each 10 % "
+                  f"{design.milestone_kind} milestone (10 %, 20 %, …, 100 %); line = median over "
+                  "runs, band = interquartile range, per algorithm." + censored)
+
+
+def _paper_setting_note(done):
+    setting = {COUNT: paper_values.EXP2_RESOURCE_COUNT, ARENA: paper_values.EXP2_ARENA_SIZE_M,
+               ROBOTS: paper_values.PAPER_ROBOTS}
+    differing = [f"{k} = {constant_value(done, k)} (paper {v})" for k, v in setting.items()
+                 if constant_value(done, k) is not None and constant_value(done, k) != v]
+    if not differing:
+        return None
+    return ("This sweep differs from the paper's Experiment II setting: " + ", ".join(differing)
+            + "; the paper's columns are shown for reference only.")
+
+
+TABLE2_CAPTION = (
+    "Duration of the final collection phases (s), as the paper's Table 2: for each run the "
+    "difference of its 90 % and 80 % (and 100 % and 90 %) {kind} milestone times, then the MEAN "
+    "over the runs that reached both milestones. Endgame improvement = (GPFA 90→100 − ARPC "
+    "90→100) / GPFA 90→100 × 100 %. paper_* columns: the published Table 2.")
+INTERVALS_CAPTION = (
+    "Final-phase intervals per algorithm (s): per-run difference of milestone times, then "
+    "mean, median and sd over the n runs that reached both milestones ({kind} milestones).")
+
+
+def exp2_section(data, done, design, out_dir):
+    section = Section("Experiment II: milestones and the final collection phase")
+    if not design.milestone_kind:
+        section.text("The store holds no milestones for this sweep: no milestone curves and "
+                     "no Table 2.")
+        return section
+    if design.milestone_kind == "delivery":
+        section.text("No pickup milestones are stored; delivery milestones are used instead.")
+    times = run_milestones(data, done, design.milestone_kind)
+    notes = []
+    for facet, group in cap_facets(facets(done, design.cell_columns), notes, "Experiment II"):
+        section.add(_curve_figure(group, times, facet, design, out_dir))
+    intervals = interval_rows(done, times, design)
+    section.add(Table("exp2_intervals", INTERVALS_CAPTION.format(kind=design.milestone_kind),
+                      intervals))
+    table2 = table2_rows(intervals, done, design)
+    if table2.empty:
+        section.text("Table 2 compares GPFA with ARPC; this sweep runs "
+                     f"{', '.join(design.algorithms)}, so it is not computed.")
+    else:
+        section.add(Table("exp2_table2", TABLE2_CAPTION.format(kind=design.milestone_kind),
+                          table2))
+        note = _paper_setting_note(done)
+        if note:
+            section.text(note)
+    for note in notes:
+        section.text(note)
+    return section

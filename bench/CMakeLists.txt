@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(bench_sources)
+  add_executable(sf_bench ${bench_sources})
+  target_link_libraries(sf_bench PRIVATE sf_experiment sf_sim benchmark::benchmark_main)
+  set_target_properties(sf_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -1,0 +1,1 @@
+sf_folder_library(sf_clustering sf_core sf_spatial)

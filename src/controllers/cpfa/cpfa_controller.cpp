@@ -1,0 +1,51 @@
+#include "controllers/cpfa/cpfa_controller.h"
+
+#include "core/angle.h"
+
+namespace sf {
+
+void CpfaNest::fill_snapshot(Snapshot& snapshot) const {
+  for (const auto& p : pheromones_.items()) snapshot.pheromones.push_back({p.position, p.weight});
+}
+
+void CpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+  extras.emplace_back("pheromones_active", static_cast<double>(pheromones_.items().size()));
+}
+
+CpfaConstants make_cpfa_constants(const SimConfig& config) {
+  CpfaConstants k;
+  k.params = &config.cpfa;
+  k.omega_rad = deg_to_rad(config.cpfa.uninformed_search_variation_deg);
+  k.forage_half_m = config.arena.forage_half_m();
+  k.target_tolerance_m = config.motion.target_distance_tolerance_m;
+  k.angle_tolerance_rad = config.motion.target_angle_tolerance_rad;
+  return k;
+}
+
+std::vector<CpfaRobot> make_cpfa_robots(const SimConfig& config, std::int64_t robots) {
+  std::vector<CpfaRobot> result(static_cast<size_t>(robots));
+  const auto seed = static_cast<std::uint64_t>(config.run.seed);
+  for (size_t i = 0; i < result.size(); ++i) result[i].rng = Rng(seed, StreamPurpose::kRobot, i);
+  return result;
+}
+
+CpfaController::CpfaController(const SimConfig& config, std::int64_t robots)
+    : constants_(make_cpfa_constants(config)), robots_(make_cpfa_robots(config, robots)) {}
+
+void cpfa_state_step(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones) {
+  switch (r.state) {
+    case CpfaState::kDeparting: cpfa_departing(r, s); break;
+    case CpfaState::kSearching:
+      if (s.in.clock.decision_tick()) cpfa_searching(r, s);
+      break;
+    case CpfaState::kReturning: cpfa_returning(r, s, pheromones); break;
+    case CpfaState::kSurveying: cpfa_surveying(r, s); break;
+  }
+}
+
+void CpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out) {
+  const CpfaStep s{constants_, in, out};
+  cpfa_state_step(robots_[robot], s, nest ? &nest->pheromones() : nullptr);
+}
+
+}  // namespace sf

@@ -1,0 +1,15 @@
+add_library(sf_core INTERFACE)
+target_include_directories(sf_core INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(sf_core INTERFACE cxx_std_20)
+
+# sf_folder_library(NAME deps...): a static library of every .cpp in the calling folder.
+function(sf_folder_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()

@@ -1,0 +1,28 @@
+#pragma once
+// Angle helpers. All angles are radians unless a name says _deg.
+#include <cmath>
+#include <numbers>
+
+namespace sf {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+
+/// Wraps an angle into (-pi, pi].
+inline double wrap_pi(double a) {
+  a = std::fmod(a + kPi, kTwoPi);
+  if (a <= 0.0) a += kTwoPi;
+  return a - kPi;
+}
+
+/// Wraps an angle into [0, 2 pi).
+inline double wrap_two_pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  return a;
+}
+
+}  // namespace sf

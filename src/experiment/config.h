@@ -1,0 +1,69 @@
+#pragma once
+// Experiment configuration: TOML files and --set overrides onto SimConfig. Every key is
+// declared once in its params struct (visit_fields); this layer walks those lists.
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "sim/sim_config.h"
+
+namespace sf {
+
+/// Bad input. what() is the complete one-line message (file:line, key, expectation);
+/// commands print it and exit with status 2.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A value as written by a user (TOML or --set), before it is checked against a field.
+using ConfigValue = std::variant<bool, std::int64_t, double, std::string>;
+
+enum class FieldKind { kReal, kInteger, kBoolean, kChoice };
+
+/// One configuration key with its current value, for printing, hashing and store columns.
+struct ConfigEntry {
+  std::string key;  ///< "section.name"
+  FieldKind kind;
+  std::string text;        ///< canonical text: shortest round-trip real, integer, true/false, name
+  double number = 0.0;     ///< real, integer or boolean value (0/1); unused for choices
+  std::string unit;
+  std::string doc;
+  std::string range;       ///< human-readable expectation, e.g. "a real in (0, 1000] m"
+};
+
+/// Every key of the configuration in section order.
+std::vector<ConfigEntry> config_entries(const SimConfig& config);
+/// True if key ("section.name") exists.
+bool is_config_key(std::string_view key);
+
+/// Sets one key. `origin` names where the value came from (e.g. "exp.toml:12" or
+/// "--set run.seed=x") and starts the error message.
+void set_config_value(SimConfig& config, std::string_view key, const ConfigValue& value,
+                      std::string_view origin);
+
+/// Loads defaults + an experiment file (every table = a section; unknown keys rejected).
+SimConfig load_config_file(const std::string& path);
+/// Parses TOML text (for tests and sweep files); `source_name` is used in messages.
+SimConfig parse_config_text(std::string_view toml_text, std::string_view source_name);
+
+/// Applies "section.key=value" (value parsed as bool, integer, real or bare string).
+void apply_override(SimConfig& config, std::string_view assignment);
+
+/// Cross-field checks (resources fit the arena, robots fit, even tick rate, size limits).
+/// Throws ConfigError starting with `origin`.
+void validate_config(const SimConfig& config, std::string_view origin);
+
+/// The resolved configuration as TOML (every key, with units as comments).
+std::string config_to_toml(const SimConfig& config);
+/// Hash of the resolved configuration (all keys, canonical text).
+std::uint64_t config_hash(const SimConfig& config);
+
+/// Canonical shortest round-trip text of a real.
+std::string format_real(double value);
+
+}  // namespace sf

@@ -1,0 +1,137 @@
+#include "experiment/export.h"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "experiment/config.h"
+#include "experiment/store.h"
+
+namespace sf {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string cell_text(const SqliteStatement& row, int column) {
+  switch (row.column_type(column)) {
+    case SQLITE_NULL: return "";
+    case SQLITE_INTEGER: return std::to_string(row.column_int64(column));
+    case SQLITE_FLOAT: return format_real(row.column_double(column));
+    default: return csv_field(row.column_text(column));
+  }
+}
+
+void check_tables(SqliteDb& db) {
+  SqliteStatement query(db, "SELECT name FROM sqlite_master WHERE type = 'table'");
+  std::vector<std::string> names;
+  try {
+    while (query.step()) names.push_back(query.column_text(0));
+  } catch (const StoreError&) {
+    throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)", db.path()));
+  }
+  for (const auto& table : kStoreTables)
+    if (std::find(names.begin(), names.end(), table.name) == names.end())
+      throw StoreError(fmt::format("{}: not a swarmforage result store (no {} table)", db.path(),
+                                   table.name));
+}
+
+SqliteDb open_store_read_only(const std::string& db_path) {
+  std::error_code error;
+  if (!fs::is_regular_file(db_path, error))
+    throw StoreError(fmt::format("{}: no such store file", db_path));
+  if (!has_sqlite_header(db_path))
+    throw StoreError(fmt::format("{}: not an SQLite database", db_path));
+  return SqliteDb(db_path, SqliteDb::Mode::kReadOnly);
+}
+
+std::string_view order_of(std::string_view table) {
+  for (const auto& t : kStoreTables)
+    if (t.name == table) return t.order_by;
+  return "rowid";
+}
+
+void prepare_directory(const std::string& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (!fs::is_directory(dir))
+    throw StoreError(fmt::format("{}: cannot create the CSV directory{}", dir,
+                                 error ? ": " + error.message() : ""));
+}
+
+}  // namespace
+
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+void write_table_csv(SqliteDb& db, std::string_view table, std::ostream& out,
+                     const std::vector<std::string>& omit_columns) {
+  SqliteStatement rows(db, fmt::format("SELECT * FROM {} ORDER BY {}", sql_identifier(table),
+                                       order_of(table)));
+  std::vector<int> columns;
+  for (int c = 0; c < rows.column_count(); ++c)
+    if (std::find(omit_columns.begin(), omit_columns.end(), rows.column_name(c)) ==
+        omit_columns.end())
+      columns.push_back(c);
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    out << (i ? "," : "") << csv_field(rows.column_name(columns[i]));
+  out << "\r\n";
+  while (rows.step()) {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      out << (i ? "," : "") << cell_text(rows, columns[i]);
+    out << "\r\n";
+  }
+}
+
+void check_store_file(const std::string& db_path) {
+  SqliteDb db = open_store_read_only(db_path);
+  check_tables(db);
+}
+
+std::int64_t export_store_csv(const std::string& db_path, const std::string& dir) {
+  SqliteDb db = open_store_read_only(db_path);
+  check_tables(db);
+  prepare_directory(dir);
+  std::vector<std::pair<fs::path, fs::path>> files;  // temporary -> final
+  for (const auto& table : kStoreTables)
+    files.emplace_back(fs::path(dir) / fmt::format(".{}.csv.partial", table.name),
+                       fs::path(dir) / fmt::format("{}.csv", table.name));
+  try {
+    for (std::size_t t = 0; t < files.size(); ++t) {
+      std::ofstream out(files[t].first, std::ios::binary | std::ios::trunc);
+      write_table_csv(db, kStoreTables[t].name, out);
+      out.close();
+      if (!out) throw StoreError(fmt::format("{}: cannot write", files[t].first.string()));
+    }
+  } catch (...) {
+    std::error_code ignored;
+    for (const auto& file : files) fs::remove(file.first, ignored);
+    throw;
+  }
+  for (const auto& [temporary, final_path] : files) fs::rename(temporary, final_path);
+  SqliteStatement count(db, "SELECT COUNT(*) FROM runs");
+  count.step();
+  return count.column_int64(0);
+}
+
+std::string dump_store(const std::string& db_path, const std::vector<std::string>& omit_columns) {
+  SqliteDb db = open_store_read_only(db_path);
+  check_tables(db);
+  std::ostringstream out;
+  for (const auto& table : kStoreTables) {
+    out << "== " << table.name << "\r\n";
+    write_table_csv(db, table.name, out, omit_columns);
+  }
+  return out.str();
+}
+
+}  // namespace sf

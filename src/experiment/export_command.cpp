@@ -1,0 +1,36 @@
+#include "experiment/export_command.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "experiment/export.h"
+#include "experiment/store.h"
+
+namespace sf {
+
+int run_export_command(const ExportOptions& options) {
+  if (options.csv_dir.empty()) {
+    fmt::print(stderr, "export: --csv DIR is required (the directory for the CSV files)\n");
+    return 2;
+  }
+  try {
+    check_store_file(options.db);
+  } catch (const StoreError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  }
+  try {
+    const std::int64_t runs = export_store_csv(options.db, options.csv_dir);
+    std::string tables;
+    for (const auto& table : kStoreTables)
+      tables += fmt::format("{}{}.csv", tables.empty() ? "" : ", ", table.name);
+    fmt::print("{}: exported {} ({} runs) to {}\n", options.db, tables, runs, options.csv_dir);
+    return 0;
+  } catch (const std::exception& e) {  // StoreError or std::filesystem::filesystem_error
+    fmt::print(stderr, "{}\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace sf

@@ -1,0 +1,84 @@
+#pragma once
+// The result store: one SQLite file (WAL mode) holding sweeps and their runs, laid out as
+// in docs/store-schema.md. One writer; every finished run is one transaction (its runs,
+// milestones, pickups and deliveries rows), so a crash never leaves half a run.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "experiment/store_sqlite.h"
+#include "experiment/sweep.h"
+#include "sim/run_result.h"
+
+namespace sf {
+
+inline constexpr int kStoreSchemaVersion = 1;
+
+/// The tables of a store in export order, each with the ORDER BY that lists it by key.
+struct StoreTable {
+  std::string_view name;
+  std::string_view order_by;
+};
+inline constexpr StoreTable kStoreTables[] = {{"sweeps", "sweep_id"},
+                                              {"runs", "run_id"},
+                                              {"milestones", "run_id, kind, fraction"},
+                                              {"pickups", "run_id, idx"},
+                                              {"deliveries", "run_id, idx"}};
+
+/// What a sweeps row holds (see docs/store-schema.md).
+struct SweepRecord {
+  std::string name;
+  std::string file_path;
+  std::string file_text;
+  std::string sweep_hash;
+  std::string base_config;  ///< TOML
+  std::string axes;         ///< JSON
+  std::int64_t replicates = 0;
+  std::int64_t seed = 0;
+  std::int64_t total_runs = 0;
+};
+SweepRecord make_sweep_record(const SweepSpec& spec);
+
+/// A sweep already in the store. Its runs have run_id = first_run_id + run_index, so ids
+/// do not depend on completion order, thread count or interruptions.
+struct StoredSweep {
+  std::int64_t sweep_id = 0;
+  std::string name;
+  std::string sweep_hash;
+  std::int64_t total_runs = 0;
+  std::int64_t first_run_id = 1;
+};
+
+class ResultStore {
+ public:
+  /// Opens or creates the store; creates the schema in an empty file, adds columns for
+  /// configuration keys the file does not have yet. Throws StoreError (not SQLite, not a
+  /// swarmforage store, other schema version, cannot open).
+  explicit ResultStore(const std::string& path);
+  ~ResultStore();
+  ResultStore(const ResultStore&) = delete;
+  ResultStore& operator=(const ResultStore&) = delete;
+
+  const std::string& path() const;
+  std::vector<StoredSweep> sweeps();
+  StoredSweep add_sweep(const SweepRecord& record);
+  /// run_index of every run of the sweep with status 'done', ascending.
+  std::vector<std::int64_t> done_runs(std::int64_t sweep_id);
+  /// Writes one run in one transaction, replacing an earlier failed attempt. `error`
+  /// non-empty marks the run 'failed' (the message goes to extras.error). Returns false
+  /// (and writes nothing) if the run is already 'done'.
+  bool write_run(const StoredSweep& sweep, const SweepRun& run, const RunResult& result,
+                 std::string_view error = {});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// True if the file starts with the SQLite header ("SQLite format 3\0"); false for a
+/// missing, empty or other file.
+bool has_sqlite_header(const std::string& path);
+
+}  // namespace sf

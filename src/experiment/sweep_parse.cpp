@@ -1,0 +1,235 @@
+// Parsing of sweep files (TOML): the base sections go through set_config_value, the
+// [sweep] table is read here. Every error is one line starting with "file:line".
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include <fmt/format.h>
+
+#include "experiment/sweep.h"
+
+namespace sf {
+
+namespace {
+
+constexpr std::int64_t kMaxReplicates = 1'000'000;
+/// Axes that pick the algorithm rather than the environment; they do not enter run seeds.
+constexpr std::string_view kAlgorithmKeys[] = {"swarm.algorithm", "arpc.variant"};
+
+std::string origin_of(std::string_view file, const toml::node& node) {
+  const auto& where = node.source().begin;
+  return where.line ? fmt::format("{}:{}", file, where.line) : std::string(file);
+}
+
+/// A scalar TOML value as a ConfigValue; lists and tables are errors.
+ConfigValue scalar_value(const toml::node& node, std::string_view origin, std::string_view key,
+                         std::string_view list_hint) {
+  if (auto v = node.as_boolean()) return v->get();
+  if (auto v = node.as_integer()) return v->get();
+  if (auto v = node.as_floating_point()) return v->get();
+  if (auto v = node.as_string()) return v->get();
+  throw ConfigError(fmt::format("{}: key '{}': expected a single value, got a {}{}", origin, key,
+                                node.is_array() ? "list" : "table", list_hint));
+}
+
+/// Throws the config layer's "unknown key (did you mean ...)" message if key is not a key.
+void require_config_key(std::string_view key, std::string_view origin) {
+  if (is_config_key(key)) return;
+  SimConfig scratch;
+  set_config_value(scratch, key, ConfigValue{false}, origin);  // throws: unknown key
+}
+
+void reject_run_seed(std::string_view key, std::string_view origin) {
+  if (key == "run.seed")
+    throw ConfigError(fmt::format(
+        "{}: key 'run.seed': run seeds are derived from [sweep] seed; set that instead", origin));
+}
+
+const ConfigEntry& entry_for(const std::vector<ConfigEntry>& entries, std::string_view key) {
+  return *std::find_if(entries.begin(), entries.end(),
+                       [&](const ConfigEntry& e) { return e.key == key; });
+}
+
+void apply_base_section(SimConfig& base, std::string_view file, std::string_view section,
+                        const toml::node& node) {
+  const auto* table = node.as_table();
+  if (!table)
+    throw ConfigError(fmt::format("{}: '{}' must be a [section] table (or a key of [sweep])",
+                                  origin_of(file, node), section));
+  for (const auto& [name, value] : *table) {
+    const std::string key = fmt::format("{}.{}", section, name.str());
+    const std::string origin = origin_of(file, value);
+    require_config_key(key, origin);
+    reject_run_seed(key, origin);
+    set_config_value(base, key,
+                     scalar_value(value, origin, key, " (lists of values go in [sweep.axes])"),
+                     origin);
+  }
+}
+
+SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::node& node) {
+  SweepAxis axis;
+  axis.key = key;
+  axis.origin = origin_of(file, node);
+  require_config_key(key, axis.origin);
+  reject_run_seed(key, axis.origin);
+  const auto* list = node.as_array();
+  if (!list)
+    throw ConfigError(fmt::format("{}: axis '{}': expected a list of values, e.g. [1, 2]",
+                                  axis.origin, key));
+  if (list->empty())
+    throw ConfigError(fmt::format("{}: axis '{}': empty list (give at least one value)",
+                                  axis.origin, key));
+  SimConfig scratch;
+  for (const auto& element : *list) {
+    const std::string origin = origin_of(file, element);
+    const ConfigValue value = scalar_value(element, origin, key, " inside an axis list");
+    set_config_value(scratch, key, value, origin);  // type and range check
+    const ConfigEntry& entry = entry_for(config_entries(scratch), key);
+    if (std::find(axis.texts.begin(), axis.texts.end(), entry.text) != axis.texts.end())
+      throw ConfigError(
+          fmt::format("{}: axis '{}': value {} appears twice", origin, key, entry.text));
+    axis.kind = entry.kind;
+    axis.values.push_back(value);
+    axis.texts.push_back(entry.text);
+  }
+  axis.enters_seed = std::find(std::begin(kAlgorithmKeys), std::end(kAlgorithmKeys), key) ==
+                     std::end(kAlgorithmKeys);
+  return axis;
+}
+
+/// Axes keyed either "section.name" = [...] or section.name = [...] (a nested table).
+void collect_axes(std::string_view file, const toml::table& table, const std::string& prefix,
+                  std::vector<std::pair<toml::source_position, SweepAxis>>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (const auto* nested = node.as_table()) {
+      collect_axes(file, *nested, key, out);
+      continue;
+    }
+    out.emplace_back(node.source().begin, parse_axis(file, key, node));
+  }
+}
+
+std::vector<SweepAxis> parse_axes(std::string_view file, const toml::node& node) {
+  const auto* table = node.as_table();
+  if (!table)
+    throw ConfigError(fmt::format("{}: 'sweep.axes' must be a table of key = [values]",
+                                  origin_of(file, node)));
+  std::vector<std::pair<toml::source_position, SweepAxis>> found;
+  collect_axes(file, *table, "", found);
+  // toml++ tables are sorted by key; the file order decides which axis is outermost.
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return std::pair(a.first.line, a.first.column) < std::pair(b.first.line, b.first.column);
+  });
+  std::vector<SweepAxis> axes;
+  for (auto& [where, axis] : found) axes.push_back(std::move(axis));
+  return axes;
+}
+
+std::int64_t integer_in(const toml::node& node, std::string_view origin, std::string_view key,
+                        std::int64_t min, std::int64_t max) {
+  const auto* value = node.as_integer();
+  if (!value || value->get() < min || value->get() > max)
+    throw ConfigError(fmt::format("{}: key '{}': expected an integer in [{}, {}]", origin, key,
+                                  min, max));
+  return value->get();
+}
+
+/// Reads [sweep]; returns true if it set replicates.
+bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node& node) {
+  const auto* table = node.as_table();
+  if (!table)
+    throw ConfigError(fmt::format("{}: 'sweep' must be a table", origin_of(file, node)));
+  bool have_replicates = false;
+  for (const auto& [name, value] : *table) {
+    const std::string origin = origin_of(file, value);
+    const std::string_view key = name.str();
+    if (key == "name") {
+      const auto* text = value.as_string();
+      if (!text || text->get().empty())
+        throw ConfigError(fmt::format("{}: key 'sweep.name': expected a non-empty string", origin));
+      spec.name = text->get();
+    } else if (key == "seed") {
+      spec.seed = integer_in(value, origin, "sweep.seed", 0, INT64_MAX);
+    } else if (key == "replicates") {
+      spec.replicates = integer_in(value, origin, "sweep.replicates", 1, kMaxReplicates);
+      have_replicates = true;
+    } else if (key == "axes") {
+      spec.axes = parse_axes(file, value);
+    } else {
+      throw ConfigError(fmt::format(
+          "{}: unknown key 'sweep.{}' (expected name, seed, replicates or axes)", origin, key));
+    }
+  }
+  return have_replicates;
+}
+
+toml::table parse_toml(std::string_view text, std::string_view file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", file, where.line,
+                                  where.column, e.description()));
+  }
+}
+
+void apply_overrides(SweepSpec& spec, const SweepOverrides& overrides, bool have_replicates) {
+  for (const auto& assignment : overrides.sets) {
+    reject_run_seed(assignment.substr(0, assignment.find('=')), "--set " + assignment);
+    apply_override(spec.base, assignment);
+  }
+  if (overrides.replicates) {
+    if (*overrides.replicates < 1 || *overrides.replicates > kMaxReplicates)
+      throw ConfigError(fmt::format("--replicates {}: expected an integer in [1, {}]",
+                                    *overrides.replicates, kMaxReplicates));
+    spec.replicates = *overrides.replicates;
+  } else if (!have_replicates) {
+    throw ConfigError(fmt::format(
+        "{}: [sweep] has no 'replicates' (runs per cell, e.g. replicates = 50)", spec.file_path));
+  }
+}
+
+void check_matrix_size(const SweepSpec& spec) {
+  double runs = static_cast<double>(spec.replicates);
+  for (const auto& axis : spec.axes) runs *= static_cast<double>(axis.values.size());
+  if (runs > static_cast<double>(kMaxSweepRuns))
+    throw ConfigError(fmt::format("{}: the run matrix has {:.0f} runs (limit {})", spec.file_path,
+                                  runs, kMaxSweepRuns));
+}
+
+}  // namespace
+
+SweepSpec parse_sweep_text(std::string_view text, std::string_view file_path,
+                           const SweepOverrides& overrides) {
+  SweepSpec spec;
+  spec.file_path = std::string(file_path);
+  spec.file_text = std::string(text);
+  spec.name = std::filesystem::path(spec.file_path).stem().string();
+  const toml::table root = parse_toml(text, file_path);
+  const toml::node* sweep = root.get("sweep");
+  if (!sweep)
+    throw ConfigError(fmt::format(
+        "{}: no [sweep] table (a sweep file needs [sweep] replicates and [sweep.axes])",
+        file_path));
+  bool have_replicates = apply_sweep_table(spec, file_path, *sweep);
+  for (const auto& [section, node] : root)
+    if (section.str() != "sweep") apply_base_section(spec.base, file_path, section.str(), node);
+  apply_overrides(spec, overrides, have_replicates);
+  spec.base.run.seed = spec.seed;  // informative only: every run's seed is derived
+  check_matrix_size(spec);
+  return spec;
+}
+
+SweepSpec load_sweep_file(const std::string& path, const SweepOverrides& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("{}: cannot open sweep file", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sweep_text(text.str(), path, overrides);
+}
+
+}  // namespace sf

@@ -1,0 +1,172 @@
+#include "motion/mover.h"
+
+#include <cmath>
+
+#include "core/angle.h"
+
+namespace sf {
+
+namespace {
+
+// Durations are computed in doubles and rounded up; the epsilon keeps exact quotients
+// (0.08 m at 16 cm/s and 16 tps = 8 ticks) from rounding up by floating-point noise.
+constexpr double kCeilEpsilon = 1e-9;
+
+WheelCommand speeds_of(Primitive p, const MoverConstants& c) {
+  switch (p) {
+    case Primitive::kForward: return {c.forward_speed_mps, c.forward_speed_mps};
+    case Primitive::kTurnLeft: return {-c.rotation_speed_mps, c.rotation_speed_mps};
+    case Primitive::kTurnRight: return {c.rotation_speed_mps, -c.rotation_speed_mps};
+    case Primitive::kStop: break;
+  }
+  return {};
+}
+
+void push(MoverState& m, PlannedPrimitive p) {
+  if (m.queue_size < 2) m.queue[m.queue_size++] = p;
+}
+
+void start(MoverState& m, PlannedPrimitive p) {
+  m.current = p.kind;
+  m.ticks_left = p.ticks;
+}
+
+PlannedPrimitive turn_by(const MoverConstants& c, double angle_deg, bool left) {
+  return {left ? Primitive::kTurnLeft : Primitive::kTurnRight, turn_ticks(c, angle_deg)};
+}
+
+/// SetNextMovement: one turn, one straight drive, or nothing when the target is reached.
+PlannedPrimitive plan(const MoverState& m, const MoverConstants& c, Vec2 position,
+                      double heading_rad) {
+  const MotionParams& p = *c.params;
+  const double distance_tolerance =
+      m.heading_to_nest ? p.nest_distance_tolerance_m : p.target_distance_tolerance_m;
+  const double angle_tolerance =
+      m.heading_to_nest ? p.nest_angle_tolerance_rad : p.target_angle_tolerance_rad;
+  const Vec2 to_target = m.target - position;
+  const double distance = to_target.norm();
+  if (distance <= distance_tolerance) return {Primitive::kStop, 0};
+  const double error = wrap_pi(to_target.angle() - heading_rad);
+  if (std::abs(error) > angle_tolerance) return turn_by(c, rad_to_deg(std::abs(error)), error > 0);
+  return {Primitive::kForward, forward_ticks(c, distance)};
+}
+
+/// CollisionDetection: an obstacle inside the front cone starts an avoidance turn away from it
+/// and queues a short forward step. Returns true if it fired.
+bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vector) {
+  if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0) return false;
+  // Cheap cone test first (most obstacles are beside or behind); the angle only when it fires.
+  if (c.avoid_half_cone_deg < 90.0 &&
+      !(obstacle_vector.x > 0.0 && obstacle_vector.norm() * c.cos_avoid_half_cone <= obstacle_vector.x))
+    return false;
+  const double bearing_deg = rad_to_deg(obstacle_vector.angle());
+  if (std::abs(bearing_deg) > c.avoid_half_cone_deg) return false;
+  m.queue_size = 0;
+  m.pending_pop = false;
+  push(m, {Primitive::kForward, forward_ticks(c, c.avoidance_step_m)});
+  // Obstacle on the right (bearing <= 0) -> turn left, else right.
+  start(m, turn_by(c, c.avoid_half_cone_deg + std::abs(bearing_deg), bearing_deg <= 0.0));
+  ++m.collisions;
+  return true;
+}
+
+}  // namespace
+
+MoverConstants make_mover_constants(const MotionParams& params, double ticks_per_second,
+                                    double forage_half_m) {
+  MoverConstants c;
+  c.ticks_per_second = ticks_per_second;
+  c.forward_speed_mps = params.forward_speed_mps;
+  c.rotation_speed_mps = params.rotation_speed_mps;
+  c.turn_cm_per_deg = params.turn_cm_per_deg;
+  c.avoid_half_cone_deg = params.avoidance_half_cone_deg;
+  c.cos_avoid_half_cone = std::cos(deg_to_rad(params.avoidance_half_cone_deg));
+  c.avoidance_step_m = params.avoidance_step_m;
+  c.forage_half_m = forage_half_m;
+  c.params = &params;
+  return c;
+}
+
+std::int32_t forward_ticks(const MoverConstants& c, double distance_m) {
+  const double cm = 100.0 * distance_m;
+  const double speed_cm_per_s = 100.0 * c.forward_speed_mps;
+  return static_cast<std::int32_t>(std::ceil(c.ticks_per_second * cm / speed_cm_per_s - kCeilEpsilon));
+}
+
+std::int32_t turn_ticks(const MoverConstants& c, double angle_deg) {
+  const double speed_cm_per_s = 100.0 * c.rotation_speed_mps;
+  return static_cast<std::int32_t>(
+      std::ceil(c.ticks_per_second * c.turn_cm_per_deg * angle_deg / speed_cm_per_s - kCeilEpsilon));
+}
+
+bool mover_is_idle(const MoverState& m) {
+  return m.current == Primitive::kStop && m.queue_size == 0 && !m.pending_pop;
+}
+
+void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool heading_to_nest,
+                      Vec2 position, Rng& noise_rng) {
+  const double noise = c.params->destination_noise_stdev;
+  if (!heading_to_nest && noise > 0.0) {
+    const double sigma = noise * distance(position, m.target);  // reference: previous target
+    target += Vec2{noise_rng.normal(0.0, sigma), noise_rng.normal(0.0, sigma)};
+  }
+  m.heading_to_nest = heading_to_nest;
+  if (std::abs(target.x) > c.forage_half_m || std::abs(target.y) > c.forage_half_m) {
+    m.target = position;
+    m.queue_size = 0;
+    m.pending_pop = false;
+    start(m, turn_by(c, c.avoid_half_cone_deg, /*left=*/false));
+    return;
+  }
+  m.target = target;
+}
+
+void mover_stop(MoverState& m) {
+  m.current = Primitive::kStop;
+  m.ticks_left = 0;
+  m.queue_size = 0;
+  m.pending_pop = false;
+}
+
+void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                Vec2 obstacle_vector) {
+  const MotionParams& p = *c.params;
+  if (avoid_collision(m, c, obstacle_vector)) {
+    m.ticks_left--;  // the turn runs from this tick on
+    m.command = speeds_of(m.current, c);
+    return;
+  }
+  if (m.current != Primitive::kStop) {
+    if (m.ticks_left > 0) {
+      --m.ticks_left;
+      m.command = speeds_of(m.current, c);
+    } else {
+      // Expiry tick: Stop() without a zero command, so the robot coasts one more tick.
+      const bool turning = m.current != Primitive::kForward;
+      if (!(turning ? p.coast_tick_turns : p.coast_tick)) m.command = {};
+      m.current = Primitive::kStop;
+    }
+    return;
+  }
+  // Stopped: plan, then pop; each takes a zero-command tick in the reference.
+  const std::int64_t idle_ticks = p.idle_ticks_between_primitives;
+  m.command = {};
+  if (!m.pending_pop && m.queue_size == 0) {
+    push(m, plan(m, c, position, heading_rad));
+    m.pending_pop = true;
+    if (idle_ticks >= 2) return;
+  }
+  if (m.queue_size == 0) {  // only reachable via a cleared queue
+    m.pending_pop = false;
+    return;
+  }
+  const PlannedPrimitive next = m.queue[--m.queue_size];
+  m.pending_pop = m.queue_size > 0;
+  if (next.kind == Primitive::kStop || next.ticks <= 0) return;
+  start(m, next);
+  if (idle_ticks >= 1) return;
+  --m.ticks_left;
+  m.command = speeds_of(m.current, c);
+}
+
+}  // namespace sf

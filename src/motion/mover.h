@@ -1,0 +1,69 @@
+#pragma once
+// CPFA-ARGoS's low-level mover (BaseController), reproduced tick for tick: open-loop
+// turn-then-drive primitives timed by tick counting and re-planned after each one, plus
+// the foot-bot collision-avoidance manoeuvre. One MoverState per robot; free functions so
+// the hot loop stays on plain data. See docs/fidelity.md "Motion model".
+#include <cstdint>
+
+#include "core/rng.h"
+#include "core/vec2.h"
+#include "motion/motion_params.h"
+
+namespace sf {
+
+enum class Primitive : std::uint8_t { kStop, kForward, kTurnLeft, kTurnRight };
+
+struct PlannedPrimitive {
+  Primitive kind = Primitive::kStop;
+  std::int32_t ticks = 0;
+};
+
+struct WheelCommand {
+  double left_mps = 0.0;
+  double right_mps = 0.0;
+};
+
+struct MoverState {
+  Vec2 target;
+  bool heading_to_nest = true;  ///< selects the nest tolerance pair; disables destination noise
+  Primitive current = Primitive::kStop;
+  std::int32_t ticks_left = 0;  ///< ticks of `current` still to run before its expiry tick
+  bool pending_pop = false;     ///< a planned primitive waits to be popped next tick
+  PlannedPrimitive queue[2];    ///< LIFO stack, as the reference's movement stack
+  std::int32_t queue_size = 0;
+  WheelCommand command;         ///< wheel speeds produced this tick, applied next tick
+  std::int64_t collisions = 0;  ///< avoidance manoeuvres started
+};
+
+/// Constants derived once per run from MotionParams and the tick rate.
+struct MoverConstants {
+  double ticks_per_second = 16.0;
+  double forward_speed_mps = 0.16;
+  double rotation_speed_mps = 0.08;
+  double turn_cm_per_deg = 0.105;
+  double cos_avoid_half_cone = 0.0;
+  double avoid_half_cone_deg = 37.5;
+  double avoidance_step_m = 0.08;
+  double forage_half_m = 0.0;
+  const MotionParams* params = nullptr;
+};
+MoverConstants make_mover_constants(const MotionParams& params, double ticks_per_second,
+                                    double forage_half_m);
+
+/// SetTarget: stores the target; a target outside the forage square is replaced by the robot's
+/// position and an immediate 37.5 deg right turn (the reference's only wall behaviour).
+void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool heading_to_nest,
+                      Vec2 position, Rng& noise_rng);
+/// Stop(): cancels the running primitive and the queue.
+void mover_stop(MoverState& m);
+/// One tick of Move(): collision avoidance from the proximity vector (robot frame), then the
+/// running primitive or the planner. Writes m.command.
+void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                Vec2 obstacle_vector);
+
+/// Ticks a primitive runs for, before its expiry tick (reference rounding).
+std::int32_t forward_ticks(const MoverConstants& c, double distance_m);
+std::int32_t turn_ticks(const MoverConstants& c, double angle_deg);
+bool mover_is_idle(const MoverState& m);
+
+}  // namespace sf

@@ -1,0 +1,134 @@
+#include "motion/physics.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/angle.h"
+
+namespace sf {
+
+namespace {
+
+constexpr int kProximitySensors = 24;
+constexpr int kSensorWindow = 6;  // sensors each side of the one nearest the bearing
+
+struct SensorRing {
+  std::array<Vec2, kProximitySensors> direction;  // unit vectors in the robot frame
+};
+
+const SensorRing& sensor_ring() {
+  static const SensorRing ring = [] {
+    SensorRing r;
+    for (int k = 0; k < kProximitySensors; ++k)
+      r.direction[k] = Vec2::from_polar(1.0, deg_to_rad(7.5 + 15.0 * k));
+    return r;
+  }();
+  return ring;
+}
+
+/// Distance from a ring sensor to a disc, or -1 if the disc is not hit within range. The
+/// sensor sits at radius_m * u on the body and looks along u; `centre` is the other disc's
+/// centre in the robot frame. With p = centre . u the ray-circle equation reduces to
+/// t^2 + 2 (R - p) t + |centre|^2 - 2 R p = 0.
+double ring_ray_distance(Vec2 u, Vec2 centre, double centre_norm_sq, double radius, double range) {
+  const double p = centre.dot(u);
+  const double b = radius - p;
+  if (b >= 0.0) return -1.0;  // looking away from (or tangent to) the other body
+  const double c = centre_norm_sq - 2.0 * radius * p;
+  if (c <= 0.0) return 0.0;   // sensor inside the other body
+  const double discriminant = b * b - c;
+  if (discriminant < 0.0) return -1.0;
+  const double t = -b - std::sqrt(discriminant);
+  return t <= range ? t : -1.0;
+}
+
+}  // namespace
+
+double proximity_reading(double distance_m) {
+  if (distance_m < 0.00989) return 1.0;
+  return 0.0100527 / (distance_m + 0.000163);
+}
+
+void integrate_differential_drive(std::span<Vec2> positions, std::span<double> headings_rad,
+                                  std::span<Vec2> heading_dirs, std::span<const double> left_mps,
+                                  std::span<const double> right_mps, double dt_s,
+                                  double wheel_base_m) {
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const double v = 0.5 * (left_mps[i] + right_mps[i]);
+    const double omega = (right_mps[i] - left_mps[i]) / wheel_base_m;
+    if (omega == 0.0) {
+      if (v != 0.0) positions[i] += heading_dirs[i] * (v * dt_s);
+      continue;
+    }
+    if (v != 0.0)
+      positions[i] += Vec2::from_polar(v * dt_s, headings_rad[i] + 0.5 * omega * dt_s);
+    headings_rad[i] = wrap_pi(headings_rad[i] + omega * dt_s);
+    heading_dirs[i] = Vec2::from_polar(1.0, headings_rad[i]);
+  }
+}
+
+void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_half_m,
+                      const NeighbourList& near, int iterations) {
+  const double min_distance = 2.0 * radius_m;
+  const double min_distance_sq = min_distance * min_distance;
+  const double limit = arena_half_m - radius_m;
+  for (int it = 0; it < iterations; ++it) {
+    bool moved = false;
+    for (const auto& [i, j] : near.pairs()) {
+      const Vec2 delta = positions[j] - positions[i];
+      const double d_sq = delta.norm_sq();
+      if (d_sq >= min_distance_sq) continue;
+      const double d = std::sqrt(d_sq);
+      // Coincident centres: separate along x, lower id to the left (deterministic).
+      const Vec2 normal = d > 1e-12 ? delta / d : Vec2{1.0, 0.0};
+      const Vec2 push = normal * (0.5 * (min_distance - d));
+      positions[i] -= push;
+      positions[j] += push;
+      moved = true;
+    }
+    for (auto& p : positions) {
+      p.x = std::clamp(p.x, -limit, limit);
+      p.y = std::clamp(p.y, -limit, limit);
+    }
+    if (!moved) break;
+  }
+}
+
+Vec2 proximity_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
+                      const NeighbourList& near, double radius_m, double range_m) {
+  const Vec2 self = positions[robot];
+  const double reach = 2.0 * radius_m + range_m;
+  std::array<double, kProximitySensors> readings;
+  bool any = false;
+  const double c = heading_dir.x, s = heading_dir.y;
+  const auto& ring = sensor_ring();
+  for (const std::uint32_t j : near.of(robot)) {
+    const Vec2 delta = positions[j] - self;
+    if (delta.norm_sq() > reach * reach) continue;
+    if (!any) {
+      any = true;
+      readings.fill(0.0);
+    }
+    // Work in the robot frame, where the sensor origins and directions are constants.
+    const Vec2 centre{c * delta.x + s * delta.y, -s * delta.x + c * delta.y};
+    // A ray can only hit a body whose centre is at least 2R away if cos(angle to the
+    // bearing) > R / |centre| >= R / reach (angle < 72 deg): 13 sensors around the bearing
+    // cover +-82.5 deg.
+    const double centre_norm_sq = centre.norm_sq();
+    const double bearing_deg = rad_to_deg(centre.angle());
+    const int nearest = static_cast<int>(std::lround((bearing_deg - 7.5) / 15.0));
+    for (int offset = -kSensorWindow; offset <= kSensorWindow; ++offset) {
+      const int k = ((nearest + offset) % kProximitySensors + kProximitySensors) % kProximitySensors;
+      const double t =
+          ring_ray_distance(ring.direction[k], centre, centre_norm_sq, radius_m, range_m);
+      if (t >= 0.0) readings[k] = std::max(readings[k], proximity_reading(t));
+    }
+  }
+  if (!any) return {};
+  Vec2 sum;
+  for (int k = 0; k < kProximitySensors; ++k) sum += ring.direction[k] * readings[k];
+  return sum / static_cast<double>(kProximitySensors);
+}
+
+}  // namespace sf

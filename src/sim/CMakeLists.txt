@@ -1,0 +1,1 @@
+sf_folder_library(sf_sim sf_core sf_world sf_motion sf_controllers sf_clustering)

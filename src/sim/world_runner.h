@@ -1,0 +1,117 @@
+#pragma once
+// The simulation loop for one controller type: params + state + controller + nest, and a
+// tick made of named phases. Header template, instantiated once per algorithm
+// (sim/run_<algo>.cpp) and registered in sim/simulation.cpp.
+//
+// Tick phases (docs/architecture.md):
+//   1. advance the clock
+//   2. move: apply last tick's wheel commands, resolve contacts, re-index robots
+//   3. nest pre-step (e.g. pheromone decay)
+//   4. for each robot in id order: sense -> controller step -> apply command (pickup,
+//      delivery, target) -> mover step (collision avoidance, primitives)
+//      A contested pickup goes to the lowest id, which acts first.
+//   5. nest post-step (e.g. cluster-map update)
+//   6. end test: all resources delivered (or picked up), or the time limit
+#include <cstdint>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "core/rng.h"
+#include "motion/mover.h"
+#include "motion/physics.h"
+#include "sim/simulation.h"
+#include "sim/world_state.h"
+
+namespace sf {
+
+template <class Controller>
+class WorldRunner {
+ public:
+  using Nest = typename Controller::Nest;
+
+  explicit WorldRunner(const SimConfig& config)
+      : config_(config),
+        world_(config),
+        mover_constants_(make_mover_constants(config.motion,
+                                              static_cast<double>(config.run.ticks_per_second),
+                                              config.arena.forage_half_m())),
+        controller_(config, config.swarm.robots),
+        nest_(config) {}
+
+  RunResult run(const RunHooks* hooks) {
+    const bool sampling = hooks && hooks->on_sample && hooks->sample_every_ticks > 0;
+    if (hooks && hooks->on_start) hooks->on_start(scene_info());
+    if (sampling) hooks->on_sample(snapshot());
+    const auto max_ticks = static_cast<std::int64_t>(config_.run.max_time_s *
+                                                     static_cast<double>(config_.run.ticks_per_second));
+    while (world_.clock.tick < max_ticks && !world_.finished(config_.run.end_condition)) {
+      tick();
+      if (sampling && world_.clock.tick % hooks->sample_every_ticks == 0)
+        hooks->on_sample(snapshot());
+    }
+    if (sampling && world_.clock.tick % hooks->sample_every_ticks != 0) hooks->on_sample(snapshot());
+    RunResult result = world_.result();
+    nest_.append_extras(result.extras);
+    world_.append_motion_extras(result.extras);
+    return result;
+  }
+
+  const WorldState& world() const { return world_; }
+
+ private:
+  void tick() {
+    world_.advance_clock();
+    world_.move_robots();
+    nest_.pre_step(world_.clock);
+    for (std::uint32_t i = 0; i < world_.robot_count(); ++i) step_robot(i);
+    nest_.post_step(world_.clock);
+  }
+
+  void step_robot(std::uint32_t i) {
+    Perception in;
+    in.clock = world_.clock;
+    in.position = world_.positions[i];
+    in.heading_rad = world_.headings_rad[i];
+    in.in_nest = world_.in_nest(i);
+    in.target = world_.movers[i].target;
+    in.resources = &world_.resource_sensor;
+    Command command;
+    controller_.step(i, in, in.in_nest ? &nest_ : nullptr, command);
+    world_.apply(i, command, mover_constants_);
+    const Vec2 obstacle = world_.proximity(i);
+    mover_step(world_.movers[i], mover_constants_, world_.positions[i], world_.headings_rad[i],
+               obstacle);
+    world_.left_mps[i] = world_.movers[i].command.left_mps;
+    world_.right_mps[i] = world_.movers[i].command.right_mps;
+  }
+
+  SceneInfo scene_info() const {
+    SceneInfo scene = world_.scene_info();
+    const auto names = Controller::state_names();
+    scene.state_names.assign(names.begin(), names.end());
+    return scene;
+  }
+
+  Snapshot snapshot() const {
+    Snapshot s = world_.snapshot();
+    for (std::uint32_t i = 0; i < world_.robot_count(); ++i)
+      s.robots[i].state = controller_.state_index(i);
+    controller_.fill_snapshot(s);
+    nest_.fill_snapshot(s);
+    return s;
+  }
+
+  const SimConfig& config_;
+  WorldState world_;
+  MoverConstants mover_constants_;
+  Controller controller_;
+  Nest nest_;
+};
+
+template <class Controller>
+RunResult run_algorithm(const SimConfig& config, const RunHooks* hooks) {
+  WorldRunner<Controller> runner(config);
+  return runner.run(hooks);
+}
+
+}  // namespace sf

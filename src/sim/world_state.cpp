@@ -1,0 +1,161 @@
+#include "sim/world_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "motion/physics.h"
+#include "world/resource_layout.h"
+#include "world/start_placement.h"
+#include "world/world_params.h"
+
+namespace sf {
+
+namespace {
+// The neighbour list is built once per tick, before contacts push robots apart; its radius
+// is widened by this margin (more than any push) and users test exact distances.
+constexpr double kIndexMargin_m = 0.05;
+constexpr int kContactIterations = 2;
+// Up to this many robots, testing all pairs costs less than re-indexing the grid each tick
+// (bench/sim_bench.cpp: 16 robots, 120 pair tests vs ~4k instructions of grid work).
+constexpr size_t kAllPairsMaxRobots = 32;
+}  // namespace
+
+WorldState::WorldState(const SimConfig& config)
+    : config_(config),
+      nest_radius_sq_(kNestRadius_m * kNestRadius_m),
+      dt_s_(config.run.dt_s()),
+      motion_rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kMotion) {
+  clock.ticks_per_second = config.run.ticks_per_second;
+  const auto seed = static_cast<std::uint64_t>(config.run.seed);
+  Rng layout_rng(seed, StreamPurpose::kLayout);
+  resource_positions = generate_resources(config.arena, config.resources, layout_rng);
+  const double half = config.arena.half_m();
+  resource_grid.rebuild(resource_positions, 0.5, {{-half, -half}, {half, half}});
+
+  Rng placement_rng(seed, StreamPurpose::kPlacement);
+  const auto poses = start_poses(config.swarm.robots, config.swarm.placement, config.swarm.spacing_m,
+                                 config.arena, placement_rng);
+  for (const auto& pose : poses) {
+    positions.push_back(pose.position);
+    headings_rad.push_back(pose.heading_rad);
+    heading_dirs.push_back(Vec2::from_polar(1.0, pose.heading_rad));
+  }
+  const size_t n = positions.size();
+  left_mps.assign(n, 0.0);
+  right_mps.assign(n, 0.0);
+  movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
+  carried.assign(n, -1);
+  // Cells no smaller than a proximity query, and no more than about four per robot, so a
+  // small swarm does not pay for clearing thousands of empty cells every tick.
+  neighbour_radius_m_ = 2.0 * kRobotRadius_m + config.motion.proximity_range_m + kIndexMargin_m;
+  const double reach_m = neighbour_radius_m_;
+  const double sparse_cell_m = config.arena.size_m / std::sqrt(4.0 * static_cast<double>(n) + 1.0);
+  robot_cell_m_ = std::max(reach_m, sparse_cell_m);
+  robot_bounds_ = {{-half, -half}, {half, half}};
+  find_neighbours();
+}
+
+void WorldState::find_neighbours() {
+  if (positions.size() <= kAllPairsMaxRobots) {
+    neighbours_.build_all_pairs(positions, neighbour_radius_m_);
+    return;
+  }
+  robot_grid_.rebuild(positions, robot_cell_m_, robot_bounds_);
+  neighbours_.build(positions, robot_grid_, neighbour_radius_m_);
+}
+
+bool WorldState::finished(EndCondition end) const {
+  const auto total = static_cast<std::int64_t>(resource_positions.size());
+  return end == EndCondition::kLastPickup ? picked_up >= total : delivered >= total;
+}
+
+void WorldState::advance_clock() {
+  ++clock.tick;
+  clock.time_s = static_cast<double>(clock.tick) * dt_s_;
+}
+
+void WorldState::move_robots() {
+  integrate_differential_drive(positions, headings_rad, heading_dirs, left_mps, right_mps, dt_s_, kWheelBase_m);
+  find_neighbours();
+  resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
+                   kContactIterations);
+}
+
+void WorldState::apply(std::uint32_t robot, const Command& command, const MoverConstants& mover) {
+  if (command.pickup >= 0 && carried[robot] < 0 &&
+      resource_grid.contains(static_cast<UniformGrid::Index>(command.pickup))) {
+    resource_grid.remove(static_cast<UniformGrid::Index>(command.pickup));
+    carried[robot] = command.pickup;
+    ++picked_up;
+    events.push_back({clock.time_s, EventKind::kPickup, static_cast<std::int32_t>(robot),
+                      command.pickup, positions[robot]});
+  }
+  if (command.deliver && carried[robot] >= 0) {
+    ++delivered;
+    events.push_back({clock.time_s, EventKind::kDelivery, static_cast<std::int32_t>(robot),
+                      carried[robot], positions[robot]});
+    carried[robot] = -1;
+  }
+  if (command.stop) mover_stop(movers[robot]);
+  if (command.set_target)
+    mover_set_target(movers[robot], mover, command.target, command.heading_to_nest, positions[robot],
+                     motion_rng_);
+}
+
+Vec2 WorldState::proximity(std::uint32_t robot) const {
+  return proximity_vector(robot, positions, heading_dirs[robot], neighbours_, kRobotRadius_m,
+                          config_.motion.proximity_range_m);
+}
+
+SceneInfo WorldState::scene_info() const {
+  SceneInfo scene;
+  scene.arena_size_m = config_.arena.size_m;
+  scene.nest_radius_m = kNestRadius_m;
+  scene.robot_radius_m = kRobotRadius_m;
+  scene.ticks_per_second = static_cast<double>(config_.run.ticks_per_second);
+  scene.algorithm = kAlgorithmNames[static_cast<size_t>(config_.swarm.algorithm)];
+  scene.resources = resource_positions;
+  return scene;
+}
+
+Snapshot WorldState::snapshot() const {
+  Snapshot s;
+  s.tick = clock.tick;
+  s.time_s = clock.time_s;
+  s.robots.resize(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    auto& r = s.robots[i];
+    r.position = positions[i];
+    r.heading_rad = headings_rad[i];
+    r.carrying = carried[i] >= 0;
+    r.has_target = true;
+    r.target = movers[i].target;
+  }
+  return s;
+}
+
+RunResult WorldState::result() const {
+  RunResult r;
+  r.seed = config_.run.seed;
+  r.resources = static_cast<std::int64_t>(resource_positions.size());
+  r.sim_time_s = clock.time_s;
+  r.ticks = clock.tick;
+  r.collected = delivered;
+  r.picked_up = picked_up;
+  r.events = events;
+  const auto pickups = r.pickup_times_s();
+  const auto deliveries = r.delivery_times_s();
+  r.pickup_milestones_s = compute_milestones(pickups, r.resources);
+  r.delivery_milestones_s = compute_milestones(deliveries, r.resources);
+  if (!pickups.empty()) r.last_pickup_s = pickups.back();
+  if (delivered == r.resources && !deliveries.empty()) r.completion_s = deliveries.back();
+  return r;
+}
+
+void WorldState::append_motion_extras(std::vector<std::pair<std::string, double>>& extras) const {
+  std::int64_t collisions = 0;
+  for (const auto& m : movers) collisions += m.collisions;
+  extras.emplace_back("avoidance_manoeuvres", static_cast<double>(collisions));
+}
+
+}  // namespace sf

@@ -1,0 +1,76 @@
+#pragma once
+// Mutable state of one run that is not controller memory: clock, robot bodies and movers
+// (structure of arrays indexed by robot id), resources, events. Everything a run needs to
+// continue bit for bit lives here, in the controller, or in the nest.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "core/rng.h"
+#include "core/vec2.h"
+#include "motion/mover.h"
+#include "motion/neighbours.h"
+#include "sim/run_result.h"
+#include "sim/sim_config.h"
+#include "sim/snapshot.h"
+#include "spatial/uniform_grid.h"
+
+namespace sf {
+
+class WorldState {
+ public:
+  explicit WorldState(const SimConfig& config);
+  WorldState(const WorldState&) = delete;
+  WorldState& operator=(const WorldState&) = delete;
+
+  std::uint32_t robot_count() const { return static_cast<std::uint32_t>(positions.size()); }
+  bool in_nest(std::uint32_t robot) const { return positions[robot].norm_sq() < nest_radius_sq_; }
+  bool finished(EndCondition end) const;
+
+  void advance_clock();
+  /// Physics phase: wheel commands of the last tick, contacts, spatial re-index.
+  void move_robots();
+  /// Applies a controller command: pickup, delivery, stop, new target.
+  void apply(std::uint32_t robot, const Command& command, const MoverConstants& mover);
+  /// CPFA collision vector of the proximity ring (robot frame).
+  Vec2 proximity(std::uint32_t robot) const;
+
+  SceneInfo scene_info() const;
+  Snapshot snapshot() const;
+  RunResult result() const;
+  void append_motion_extras(std::vector<std::pair<std::string, double>>& extras) const;
+
+  TickClock clock;
+  // Robots (index = robot id).
+  std::vector<Vec2> positions;
+  std::vector<double> headings_rad;
+  std::vector<Vec2> heading_dirs;  ///< (cos, sin) of headings_rad
+  std::vector<double> left_mps;
+  std::vector<double> right_mps;
+  std::vector<MoverState> movers;
+  std::vector<std::int32_t> carried;  ///< resource id or -1
+  // Resources (index = resource id, fixed layout).
+  std::vector<Vec2> resource_positions;
+  UniformGrid resource_grid;  ///< live = still on the floor
+  ResourceSensor resource_sensor{resource_grid};
+  std::int64_t picked_up = 0;
+  std::int64_t delivered = 0;
+  std::vector<ResourceEvent> events;
+
+ private:
+  void find_neighbours();
+
+  const SimConfig& config_;
+  double nest_radius_sq_;
+  double dt_s_;
+  UniformGrid robot_grid_;
+  NeighbourList neighbours_;  ///< pairs within proximity reach, rebuilt each tick
+  GridBounds robot_bounds_;
+  double robot_cell_m_;
+  double neighbour_radius_m_;
+  Rng motion_rng_;
+};
+
+}  // namespace sf

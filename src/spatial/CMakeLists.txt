@@ -1,0 +1,1 @@
+sf_folder_library(sf_spatial sf_core)

@@ -1,0 +1,16 @@
+# Turns a text file into a header with one std::string_view constant (no external tools).
+# Usage: cmake -DIN=<file> -DOUT=<header> -DNAME=<identifier> -P embed_file.cmake
+file(READ "${IN}" content)
+set(delimiter "sf_embed")
+string(FIND "${content}" ")${delimiter}\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${IN} contains the raw-string delimiter )${delimiter}\"")
+endif()
+get_filename_component(source_name "${IN}" NAME)
+set(header "#pragma once\n// Generated from src/viewer/${source_name} by embed_file.cmake; do not edit.\n")
+string(APPEND header "#include <string_view>\n\nnamespace sf::embedded {\n")
+string(APPEND header "inline constexpr std::string_view ${NAME} = R\"${delimiter}(${content})${delimiter}\";\n")
+string(APPEND header "}  // namespace sf::embedded\n")
+file(WRITE "${OUT}.tmp" "${header}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUT}.tmp")

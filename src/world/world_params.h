@@ -1,0 +1,53 @@
+#pragma once
+// Constant world parameters: arena, nest, resources, robot body. Frozen after load.
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "core/fields.h"
+
+namespace sf {
+
+/// Foot-bot geometry (ARGoS footbot_entity.cpp) and the CPFA nest; fixed by the reference.
+inline constexpr double kRobotRadius_m = 0.085;
+inline constexpr double kWheelBase_m = 0.14;
+inline constexpr double kNestRadius_m = 0.25;
+/// CPFA keeps targets this far inside the arena edge (arena/2 - body radius).
+inline constexpr double kForageMargin_m = 0.085;
+
+struct ArenaParams {
+  double size_m = 14.0;  ///< side of the square arena centred at the origin, m
+
+  void visit_fields(FieldVisitor& v) {
+    v.real("size_m", size_m, {0.5, 1000.0, true}, "m", "side of the square arena, centred at (0,0)");
+  }
+  double half_m() const { return 0.5 * size_m; }
+  /// Half side of the rectangle robots may target (CPFA's forage range).
+  double forage_half_m() const { return half_m() - kForageMargin_m; }
+};
+
+enum class Distribution { kRandom, kClustered, kPowerlaw };
+inline constexpr std::array<std::string_view, 3> kDistributionNames = {"random", "clustered",
+                                                                       "powerlaw"};
+
+struct ResourceParams {
+  std::int64_t count = 48;                       ///< number of resources
+  Distribution distribution = Distribution::kRandom;
+  std::int64_t cluster_side = 0;                 ///< clustered: cells per side; 0 = paper rule (4, N/16 clusters)
+  std::int64_t cluster_count = 0;                ///< clustered: number of clusters; 0 = derived from count
+  double item_radius_m = 0.05;                   ///< FoodRadius: grid = 3r, separation = 2r, nest clearance = nest + r
+
+  void visit_fields(FieldVisitor& v) {
+    v.integer("count", count, {1, 1'000'000}, "number of resources");
+    visit_enum(v, "distribution", distribution, kDistributionNames,
+               "resource layout: random, clustered or powerlaw (CPFA-ARGoS generators)");
+    v.integer("cluster_side", cluster_side, {0, 1000},
+              "clustered: items per cluster side; 0 = 4 (the ARPC experiments' 4x4 blocks)");
+    v.integer("cluster_count", cluster_count, {0, 100'000},
+              "clustered: number of clusters; 0 = ceil(count / side^2)");
+    v.real("item_radius_m", item_radius_m, {0.001, 1.0, true}, "m",
+           "resource radius r: placement grid 3r, separation 2r (CPFA FoodRadius)");
+  }
+};
+
+}  // namespace sf

@@ -1,0 +1,239 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "experiment/sweep.h"
+
+namespace sf {
+namespace {
+
+constexpr const char* kGoodSweep = R"([swarm]
+robots = 8
+
+[arena]
+size_m = 6
+
+[sweep]
+name = "demo"
+seed = 77
+replicates = 3
+
+[sweep.axes]
+"resources.count" = [4, 8]
+"swarm.algorithm" = ["cpfa", "gpfa", "arpc"]
+"resources.distribution" = ["random", "clustered"]
+)";
+
+TEST(SweepParse, ReadsBaseSweepTableAndAxesInFileOrder) {
+  const SweepSpec spec = parse_sweep_text(kGoodSweep, "dir/good.toml");
+  EXPECT_EQ(spec.name, "demo");
+  EXPECT_EQ(spec.seed, 77);
+  EXPECT_EQ(spec.replicates, 3);
+  EXPECT_EQ(spec.base.swarm.robots, 8);
+  EXPECT_DOUBLE_EQ(spec.base.arena.size_m, 6.0);
+  ASSERT_EQ(spec.axes.size(), 3u);
+  // File order, not the alphabetical order of TOML tables.
+  EXPECT_EQ(spec.axes[0].key, "resources.count");
+  EXPECT_EQ(spec.axes[1].key, "swarm.algorithm");
+  EXPECT_EQ(spec.axes[2].key, "resources.distribution");
+  EXPECT_EQ(spec.axes[0].texts, (std::vector<std::string>{"4", "8"}));
+  EXPECT_EQ(spec.axes[1].texts, (std::vector<std::string>{"cpfa", "gpfa", "arpc"}));
+  EXPECT_EQ(spec.axes[0].kind, FieldKind::kInteger);
+  EXPECT_EQ(spec.axes[1].kind, FieldKind::kChoice);
+  EXPECT_TRUE(spec.axes[0].enters_seed);
+  EXPECT_FALSE(spec.axes[1].enters_seed);
+  EXPECT_TRUE(spec.axes[2].enters_seed);
+  EXPECT_EQ(spec.cell_count(), 12);
+  EXPECT_EQ(spec.run_count(), 36);
+  EXPECT_EQ(spec.file_text, kGoodSweep);
+}
+
+TEST(SweepParse, NameDefaultsToFileStemAndUnquotedAxisKeysWork) {
+  const SweepSpec spec = parse_sweep_text(R"([sweep]
+replicates = 2
+[sweep.axes]
+arena.size_m = [8, 10.5]
+swarm.algorithm = ["cpfa"]
+)",
+                                          "experiments/exp9.toml");
+  EXPECT_EQ(spec.name, "exp9");
+  EXPECT_EQ(spec.seed, 1);
+  ASSERT_EQ(spec.axes.size(), 2u);
+  EXPECT_EQ(spec.axes[0].key, "arena.size_m");
+  EXPECT_EQ(spec.axes[0].texts, (std::vector<std::string>{"8.0", "10.5"}));
+  EXPECT_EQ(spec.axes[1].key, "swarm.algorithm");
+}
+
+TEST(SweepParse, OverridesApplyToBaseAndReplicates) {
+  const SweepSpec spec =
+      parse_sweep_text(kGoodSweep, "good.toml", {{"swarm.robots=4", "run.max_time_s=50"}, 5});
+  EXPECT_EQ(spec.base.swarm.robots, 4);
+  EXPECT_DOUBLE_EQ(spec.base.run.max_time_s, 50.0);
+  EXPECT_EQ(spec.replicates, 5);
+  EXPECT_EQ(spec.run_count(), 60);
+  EXPECT_THROW(parse_sweep_text(kGoodSweep, "good.toml", {{"run.seed=3"}, {}}), ConfigError);
+  EXPECT_THROW(parse_sweep_text(kGoodSweep, "good.toml", {{"swarm.robot=3"}, {}}), ConfigError);
+  EXPECT_THROW(parse_sweep_text(kGoodSweep, "good.toml", {{}, 0}), ConfigError);
+}
+
+struct BadSweep {
+  const char* label;
+  const char* text;
+  std::vector<std::string> expected;  ///< substrings of the message
+};
+
+std::string sweep_with_axes(const std::string& axes) {
+  return "[sweep]\nreplicates = 2\n[sweep.axes]\n" + axes;
+}
+
+class SweepParseErrors : public ::testing::TestWithParam<BadSweep> {};
+
+TEST_P(SweepParseErrors, OneLineMessageNamingFileLineAndKey) {
+  const BadSweep& bad = GetParam();
+  try {
+    parse_sweep_text(bad.text, "bad.toml");
+    FAIL() << bad.label << ": no error";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(message.rfind("bad.toml", 0), 0u) << message;
+    for (const auto& part : bad.expected)
+      EXPECT_NE(message.find(part), std::string::npos) << bad.label << ": " << message;
+  }
+}
+
+const std::string kUnknownAxis = sweep_with_axes("\"resources.cont\" = [1, 2]\n");
+const std::string kEmptyAxis = sweep_with_axes("\"resources.count\" = []\n");
+const std::string kWrongType = sweep_with_axes("\"resources.count\" = [16,\n  \"many\"]\n");
+const std::string kBadChoice = sweep_with_axes("\"swarm.algorithm\" = [\"cpfa\", \"aco\"]\n");
+const std::string kOutOfRange = sweep_with_axes("\"arena.size_m\" = [10, 0.0]\n");
+const std::string kNotAList = sweep_with_axes("\"resources.count\" = 16\n");
+const std::string kDuplicate = sweep_with_axes("\"resources.count\" = [16, 32, 16]\n");
+const std::string kSeedAxis = sweep_with_axes("\"run.seed\" = [1, 2]\n");
+const std::string kNestedList = sweep_with_axes("\"resources.count\" = [[1], [2]]\n");
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SweepParseErrors,
+    ::testing::Values(
+        BadSweep{"unknown base key", "[arena]\nsize = 3\n[sweep]\nreplicates = 1\n",
+                 {"bad.toml:2", "arena.size", "did you mean 'arena.size_m'"}},
+        BadSweep{"unknown section", "[arenas]\nsize_m = 3\n[sweep]\nreplicates = 1\n",
+                 {"bad.toml:2", "arenas.size_m"}},
+        BadSweep{"base list", "[arena]\nsize_m = [3, 4]\n[sweep]\nreplicates = 1\n",
+                 {"bad.toml:2", "arena.size_m", "sweep.axes"}},
+        BadSweep{"base wrong type", "[swarm]\nrobots = 2.5\n[sweep]\nreplicates = 1\n",
+                 {"bad.toml:2", "swarm.robots"}},
+        BadSweep{"base run.seed", "[run]\nseed = 3\n[sweep]\nreplicates = 1\n",
+                 {"bad.toml:2", "run.seed", "[sweep] seed"}},
+        BadSweep{"no sweep table", "[arena]\nsize_m = 3\n", {"bad.toml", "[sweep]"}},
+        BadSweep{"no replicates", "[sweep]\nseed = 3\n", {"bad.toml", "replicates"}},
+        BadSweep{"replicates zero", "[sweep]\nreplicates = 0\n",
+                 {"bad.toml:2", "sweep.replicates"}},
+        BadSweep{"replicates negative", "[sweep]\n\nreplicates = -4\n",
+                 {"bad.toml:3", "sweep.replicates"}},
+        BadSweep{"replicates text", "[sweep]\nreplicates = \"five\"\n",
+                 {"bad.toml:2", "sweep.replicates"}},
+        BadSweep{"seed negative", "[sweep]\nreplicates = 1\nseed = -1\n",
+                 {"bad.toml:3", "sweep.seed"}},
+        BadSweep{"unknown sweep key", "[sweep]\nreplicates = 1\nreplicate = 5\n",
+                 {"bad.toml:3", "sweep.replicate"}},
+        BadSweep{"empty name", "[sweep]\nreplicates = 1\nname = \"\"\n",
+                 {"bad.toml:3", "sweep.name"}},
+        BadSweep{"unknown axis", kUnknownAxis.c_str(), {"bad.toml:4", "resources.cont"}},
+        BadSweep{"empty axis", kEmptyAxis.c_str(), {"bad.toml:4", "resources.count", "empty"}},
+        BadSweep{"axis wrong type", kWrongType.c_str(), {"bad.toml:5", "resources.count"}},
+        BadSweep{"axis bad choice", kBadChoice.c_str(), {"bad.toml:4", "swarm.algorithm", "aco"}},
+        BadSweep{"axis out of range", kOutOfRange.c_str(), {"bad.toml:4", "arena.size_m"}},
+        BadSweep{"axis not a list", kNotAList.c_str(), {"bad.toml:4", "resources.count", "list"}},
+        BadSweep{"axis duplicate", kDuplicate.c_str(), {"bad.toml:4", "twice"}},
+        BadSweep{"axis run.seed", kSeedAxis.c_str(), {"bad.toml:4", "run.seed"}},
+        BadSweep{"axis nested list", kNestedList.c_str(), {"bad.toml:4", "resources.count"}},
+        BadSweep{"syntax error", "[sweep]\nreplicates = = 2\n", {"bad.toml:2", "syntax"}}),
+    [](const auto& info) {
+      std::string name = info.param.label;
+      for (auto& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+TEST(SweepParse, InvalidCellIsReportedWithItsValues) {
+  // Every value alone is in range, but 100000 resources do not fit a 14 m arena.
+  const SweepSpec spec = parse_sweep_text(sweep_with_axes(R"("arena.size_m" = [14]
+"resources.count" = [16, 100000]
+)"),
+                                          "cells.toml");
+  EXPECT_NO_THROW(validate_sweep_cells(parse_sweep_text(
+      sweep_with_axes("\"arena.size_m\" = [14, 12]\n\"resources.count\" = [16, 48]\n"),
+      "fine.toml")));
+  try {
+    validate_sweep_cells(spec);
+    FAIL() << "no error for 100000 resources in a 14 m arena";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("cells.toml"), std::string::npos) << message;
+    EXPECT_NE(message.find("cell 1 (arena.size_m=14.0, resources.count=100000)"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("resources.count"), std::string::npos) << message;
+  }
+}
+
+TEST(SweepParse, LoadFileReportsMissingFile) {
+  try {
+    load_sweep_file("/nonexistent/dir/sweep.toml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/sweep.toml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sf
+
+namespace sf {
+namespace {
+
+std::vector<std::string> axis_texts(const SweepSpec& spec, const std::string& key) {
+  for (const auto& axis : spec.axes)
+    if (axis.key == key) return axis.texts;
+  return {};
+}
+
+/// experiments/paper/exp{1,2,3}.toml reproduce Table 1 of the ARPC paper.
+TEST(SweepParse, PaperSweepsAreTable1) {
+  const std::string dir = SF_SOURCE_DIR "/experiments/paper/";
+  const std::vector<std::string> algorithms = {"cpfa", "gpfa", "arpc"};
+  const std::vector<std::string> distributions = {"clustered", "powerlaw", "random"};
+  std::int64_t total = 0;
+  for (const char* name : {"exp1", "exp2", "exp3"}) {
+    const SweepSpec spec = load_sweep_file(dir + name + ".toml");
+    EXPECT_EQ(spec.name, name);
+    EXPECT_EQ(spec.replicates, 50) << name;
+    EXPECT_EQ(spec.base.swarm.robots, 16) << name;
+    EXPECT_DOUBLE_EQ(spec.base.run.max_time_s, 8000.0) << name;
+    EXPECT_EQ(axis_texts(spec, "swarm.algorithm"), algorithms) << name;
+    EXPECT_NO_THROW(validate_sweep_cells(spec)) << name;
+    total += spec.run_count();
+  }
+  const SweepSpec exp1 = load_sweep_file(dir + "exp1.toml");
+  EXPECT_DOUBLE_EQ(exp1.base.arena.size_m, 14.0);
+  EXPECT_EQ(axis_texts(exp1, "resources.count"),
+            (std::vector<std::string>{"16", "32", "48", "64", "80"}));
+  EXPECT_EQ(axis_texts(exp1, "resources.distribution"), distributions);
+  EXPECT_EQ(exp1.run_count(), 5 * 3 * 3 * 50);
+  const SweepSpec exp2 = load_sweep_file(dir + "exp2.toml");
+  EXPECT_DOUBLE_EQ(exp2.base.arena.size_m, 14.0);
+  EXPECT_EQ(exp2.base.resources.count, 48);
+  EXPECT_EQ(axis_texts(exp2, "resources.distribution"), distributions);
+  EXPECT_EQ(exp2.run_count(), 3 * 3 * 50);
+  const SweepSpec exp3 = load_sweep_file(dir + "exp3.toml");
+  EXPECT_EQ(exp3.base.resources.count, 48);
+  EXPECT_EQ(exp3.base.resources.distribution, Distribution::kRandom);
+  EXPECT_EQ(axis_texts(exp3, "arena.size_m"),
+            (std::vector<std::string>{"8.0", "10.0", "12.0", "14.0", "16.0"}));
+  EXPECT_EQ(exp3.run_count(), 5 * 3 * 50);
+  EXPECT_EQ(total, 3450);
+}
+
+}  // namespace
+}  // namespace sf

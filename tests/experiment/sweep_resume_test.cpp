@@ -1,0 +1,130 @@
+// Resume, refusal of a different sweep, and bad input through run_sweep_command.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "experiment/export.h"
+#include "experiment/store_sqlite.h"
+#include "experiment/sweep_command.h"
+#include "store_test_support.h"
+
+namespace sf {
+namespace {
+
+using testing_support::query_int;
+using testing_support::query_text;
+using testing_support::read_text;
+using testing_support::ScratchDir;
+using testing_support::write_text;
+namespace fs = std::filesystem;
+
+constexpr const char* kTinySweep = R"([swarm]
+robots = 4
+[arena]
+size_m = 4
+[run]
+max_time_s = 100
+[sweep]
+name = "tiny"
+seed = 11
+replicates = 4
+[sweep.axes]
+"resources.count" = [3, 5]
+)";
+
+SweepOptions tiny_options(const ScratchDir& dir) {
+  write_text(dir.file("tiny.toml"), kTinySweep);
+  SweepOptions options{dir.file("tiny.toml"), dir.file("store.sqlite"), 2};
+  options.quiet = true;
+  return options;
+}
+
+void delete_runs(const std::string& db_path, const std::string& run_ids) {
+  SqliteDb db(db_path, SqliteDb::Mode::kReadWriteCreate);
+  for (const char* table : {"milestones", "pickups", "deliveries", "runs"})
+    db.exec(std::string("DELETE FROM ") + table + " WHERE run_id IN (" + run_ids + ")");
+}
+
+TEST(SweepResume, SkipsDoneRunsAndRunsTheRest) {
+  ScratchDir dir;
+  const SweepOptions options = tiny_options(dir);
+  ASSERT_EQ(run_sweep_command(options), 0);
+  const std::string complete = dump_store(options.db, {"wall_s"});
+  const std::string kept_wall =
+      query_text(options.db, "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM runs "
+                             "WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)");
+  delete_runs(options.db, "2, 5, 7");  // as if they had been in flight when it was killed
+  ASSERT_EQ(query_int(options.db, "SELECT COUNT(*) FROM runs"), 5);
+
+  ASSERT_EQ(run_sweep_command(options), 0);
+  EXPECT_EQ(dump_store(options.db, {"wall_s"}), complete);
+  // The surviving runs were not run again: their wall times are untouched.
+  EXPECT_EQ(query_text(options.db, "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM "
+                                   "runs WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)"),
+            kept_wall);
+  const std::string everything = dump_store(options.db, {});
+  ASSERT_EQ(run_sweep_command(options), 0);  // nothing left to do
+  EXPECT_EQ(dump_store(options.db, {}), everything);
+}
+
+TEST(SweepResume, DifferentSweepIsRefusedUnlessForced) {
+  ScratchDir dir;
+  SweepOptions options = tiny_options(dir);
+  ASSERT_EQ(run_sweep_command(options), 0);
+  const std::string before = dump_store(options.db, {});
+  options.sets = {"run.max_time_s=60"};
+  EXPECT_EQ(run_sweep_command(options), 2);
+  EXPECT_EQ(dump_store(options.db, {}), before);
+  options.sets = {};
+  options.replicates = 2;
+  EXPECT_EQ(run_sweep_command(options), 2);
+  EXPECT_EQ(dump_store(options.db, {}), before);
+
+  options.force_new_sweep = true;
+  ASSERT_EQ(run_sweep_command(options), 0);
+  EXPECT_EQ(query_int(options.db, "SELECT COUNT(*) FROM sweeps"), 2);
+  EXPECT_EQ(query_int(options.db, "SELECT COUNT(*) FROM runs WHERE sweep_id = 2"), 4);
+  EXPECT_EQ(query_int(options.db, "SELECT MIN(run_id) FROM runs WHERE sweep_id = 2"), 9);
+  // Both sweeps are now in the store, so either resumes without --force-new-sweep.
+  options.force_new_sweep = false;
+  EXPECT_EQ(run_sweep_command(options), 0);
+  options.replicates.reset();
+  EXPECT_EQ(run_sweep_command(options), 0);
+  EXPECT_EQ(query_int(options.db, "SELECT COUNT(*) FROM runs"), 12);
+}
+
+TEST(SweepResume, BadInputWritesNoStore) {
+  ScratchDir dir;
+  SweepOptions options = tiny_options(dir);
+  const std::string good = kTinySweep;
+  const auto expect_refused = [&](const std::string& text) {
+    write_text(options.file, text);
+    EXPECT_EQ(run_sweep_command(options), 2) << text;
+    EXPECT_FALSE(fs::exists(options.db)) << text;
+  };
+  expect_refused(good + "\"arena.size\" = [3]\n");
+  expect_refused(good + "\"swarm.robots\" = []\n");
+  expect_refused(good + "\"swarm.robots\" = [4, 100000]\n");  // a cell fails validation
+  write_text(options.file, good);
+  options.jobs = -1;
+  EXPECT_EQ(run_sweep_command(options), 2);
+  options.jobs = 1;
+  options.sets = {"swarm.robts=3"};
+  EXPECT_EQ(run_sweep_command(options), 2);
+  options.sets = {};
+  options.replicates = 0;
+  EXPECT_EQ(run_sweep_command(options), 2);
+  options.replicates.reset();
+  options.file = dir.file("missing.toml");
+  EXPECT_EQ(run_sweep_command(options), 2);
+  EXPECT_FALSE(fs::exists(options.db));
+
+  options.file = dir.file("tiny.toml");
+  write_text(options.db, "precious notes, not a database\n");
+  EXPECT_EQ(run_sweep_command(options), 2);
+  EXPECT_EQ(read_text(options.db), "precious notes, not a database\n");
+}
+
+}  // namespace
+}  // namespace sf

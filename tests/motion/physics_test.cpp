@@ -1,0 +1,94 @@
+#include "motion/physics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/angle.h"
+#include "core/rng.h"
+
+namespace sf {
+namespace {
+
+constexpr double kR = 0.085;
+
+NeighbourList index_of(const std::vector<Vec2>& p) {
+  UniformGrid g;
+  g.rebuild(p, 0.32, {{-7, -7}, {7, 7}});
+  NeighbourList near;
+  near.build(p, g, 0.32);
+  return near;
+}
+
+TEST(Physics, DifferentialDriveStraightAndTurn) {
+  std::vector<Vec2> p = {{0, 0}, {0, 0}};
+  std::vector<double> h = {0.0, 0.0};
+  std::vector<Vec2> dir = {{1, 0}, {1, 0}};
+  std::vector<double> l = {0.16, -0.08}, r = {0.16, 0.08};
+  integrate_differential_drive(p, h, dir, l, r, 1.0, 0.14);
+  EXPECT_NEAR(dir[1].angle(), h[1], 1e-12);
+  EXPECT_NEAR(p[0].x, 0.16, 1e-12);
+  EXPECT_NEAR(h[1], 0.16 / 0.14, 1e-12);
+  EXPECT_NEAR(p[1].norm(), 0.0, 1e-12);
+}
+
+TEST(Physics, ContactsSeparateOverlappingRobotsAndKeepThemInside) {
+  Rng rng(3);
+  std::vector<Vec2> p;
+  for (int i = 0; i < 300; ++i) p.push_back({rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)});
+  p.push_back({7.5, 0.0});  // outside the arena
+  for (int round = 0; round < 40; ++round) {
+    auto g = index_of(p);
+    resolve_contacts(p, kR, 7.0, g, 4);
+  }
+  double worst = 1.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_LE(std::abs(p[i].x), 7.0 - kR + 1e-12);
+    for (size_t j = i + 1; j < p.size(); ++j) worst = std::min(worst, distance(p[i], p[j]));
+  }
+  EXPECT_GT(worst, 2 * kR - 1e-3);
+}
+
+TEST(Physics, NeighbourListMatchesBruteForce) {
+  Rng rng(11);
+  std::vector<Vec2> p;
+  for (int i = 0; i < 400; ++i) p.push_back({rng.uniform(-3, 3), rng.uniform(-3, 3)});
+  const NeighbourList near = index_of(p);
+  size_t expected = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j) expected += distance_sq(p[i], p[j]) <= 0.32 * 0.32;
+  EXPECT_EQ(near.pairs().size(), expected);
+  for (const auto& [i, j] : near.pairs()) {
+    EXPECT_LT(i, j);
+    EXPECT_LE(distance(p[i], p[j]), 0.32);
+  }
+  size_t degree_sum = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i) degree_sum += near.of(i).size();
+  EXPECT_EQ(degree_sum, 2 * expected);
+}
+
+TEST(Physics, ProximityReadingMatchesFootBotModel) {
+  EXPECT_DOUBLE_EQ(proximity_reading(0.005), 1.0);
+  EXPECT_NEAR(proximity_reading(0.1), 0.0100527 / 0.100163, 1e-12);
+}
+
+TEST(Physics, ProximityVectorPointsAtTheObstacle) {
+  // Obstacle 0.05 m ahead of the front edge, robot heading +90 degrees.
+  std::vector<Vec2> p = {{0, 0}, {0, 2 * kR + 0.05}};
+  auto g = index_of(p);
+  const Vec2 v = proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1);
+  ASSERT_GT(v.norm(), 0.0);
+  EXPECT_NEAR(v.angle(), 0.0, deg_to_rad(1.0));  // straight ahead in the robot frame
+  // Out of range: nothing.
+  p[1] = {0, 2 * kR + 0.15};
+  g = index_of(p);
+  EXPECT_EQ(proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1).norm(), 0.0);
+  // Behind: vector points backwards.
+  p[1] = {0, -(2 * kR + 0.03)};
+  g = index_of(p);
+  EXPECT_GT(std::abs(proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1).angle()), deg_to_rad(150));
+}
+
+}  // namespace
+}  // namespace sf

@@ -1,0 +1,205 @@
+// Recording round trip, quantisation error bounds and size bounds (recorder.h, recording_codec.h).
+#include "viewer/recorder.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "synthetic_run.h"
+#include "viewer/recording_codec.h"
+
+namespace sf {
+namespace {
+
+using test::SyntheticRun;
+using test::SyntheticRunParams;
+
+template <class T>
+std::vector<T> sorted(std::vector<T> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+/// Records a synthetic run; keeps the quantised form of every snapshot.
+struct Recorded {
+  std::vector<std::uint8_t> bytes;
+  std::vector<RecSample> expected;
+  std::vector<Snapshot> originals;
+  SceneInfo scene;
+  std::vector<ResourceEvent> events;
+};
+
+Recorded record(const SyntheticRunParams& p, bool keep_originals = true) {
+  SyntheticRun run(p);
+  Recorder recorder(p.every_ticks);
+  Recorded out;
+  test::play(
+      run, p.every_ticks, [&](const SceneInfo& s) { recorder.on_start(s), out.scene = s; },
+      [&](const Snapshot& s) {
+        recorder.on_sample(s);
+        if (!keep_originals) return;
+        out.expected.push_back(quantise_snapshot(s, kPositionQuantum_m));
+        out.originals.push_back(s);
+      });
+  out.events = run.events();
+  recorder.finish(out.events);
+  out.bytes = recorder.bytes();
+  return out;
+}
+
+void expect_same_state(const RecSample& want, const RecSample& got) {
+  EXPECT_EQ(want.tick, got.tick);
+  EXPECT_EQ(want.robots, got.robots);
+  EXPECT_EQ(want.pheromones, got.pheromones);
+  EXPECT_EQ(sorted(want.repulsive), sorted(got.repulsive));
+  EXPECT_EQ(sorted(want.singletons), sorted(got.singletons));
+  ASSERT_EQ(want.clusters.size(), got.clusters.size());
+  for (std::size_t i = 0; i < want.clusters.size(); ++i) {
+    const RecCluster &a = want.clusters[i], &b = got.clusters[i];
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.center, b.center);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.visits, b.visits);
+    EXPECT_EQ(sorted(a.members), sorted(b.members));
+  }
+  EXPECT_TRUE(want.grid.same_geometry(got.grid));
+  EXPECT_EQ(want.grid.visits, got.grid.visits);
+}
+
+TEST(Recorder, RoundTripReproducesEverySampleAndEvent) {
+  SyntheticRunParams p;
+  p.duration_s = 300;
+  const Recorded r = record(p);
+  RecordingReader reader(r.bytes);
+  EXPECT_EQ(reader.scene().arena_size_m, r.scene.arena_size_m);
+  EXPECT_EQ(reader.scene().ticks_per_second, r.scene.ticks_per_second);
+  EXPECT_EQ(reader.scene().sample_every_ticks, p.every_ticks);
+  EXPECT_EQ(reader.scene().algorithm, "arpc");
+  EXPECT_EQ(reader.scene().state_names.size(), r.scene.state_names.size());
+  EXPECT_EQ(reader.scene().robot_count, p.robots);
+  ASSERT_EQ(reader.scene().resources.size(), r.scene.resources.size());
+  ASSERT_EQ(reader.sample_count(), r.expected.size());
+  ASSERT_EQ(reader.events().size(), r.events.size());
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    EXPECT_EQ(reader.events()[i],
+              quantise_event(r.events[i], p.ticks_per_second, kPositionQuantum_m));
+  }
+  RecSample state;
+  std::size_t n = 0, with_clusters = 0;
+  while (reader.next(state)) {
+    expect_same_state(r.expected[n], state);
+    with_clusters += !state.clusters.empty();
+    ++n;
+  }
+  EXPECT_EQ(n, r.expected.size());
+  EXPECT_GT(with_clusters, n / 2);  // the synthetic run does exercise the cluster deltas
+  EXPECT_FALSE(reader.next(state));
+}
+
+TEST(Recorder, QuantisationErrorIsBounded) {
+  SyntheticRunParams p;
+  p.duration_s = 120;
+  const Recorded r = record(p);
+  RecordingReader reader(r.bytes);
+  const double q = reader.scene().quantum_m, tol = q / 2 + 1e-12;
+  RecSample state;
+  for (std::size_t i = 0; reader.next(state); ++i) {
+    const Snapshot& o = r.originals[i];
+    for (std::size_t k = 0; k < o.robots.size(); ++k) {
+      const Vec2 got = to_metres(state.robots[k].position, q);
+      EXPECT_LE(std::abs(got.x - o.robots[k].position.x), tol);
+      EXPECT_LE(std::abs(got.y - o.robots[k].position.y), tol);
+      const double dh = std::remainder(
+          heading_rad(state.robots[k].heading) - o.robots[k].heading_rad, 2 * std::numbers::pi);
+      EXPECT_LE(std::abs(dh), std::numbers::pi / kHeadingSteps + 1e-9);
+      if (o.robots[k].has_target) {
+        EXPECT_LE(distance(to_metres(state.robots[k].target, q), o.robots[k].target),
+                  tol * std::sqrt(2.0));
+      }
+    }
+    for (std::size_t k = 0; k < o.pheromones.size(); ++k) {
+      EXPECT_LE(std::abs(state.pheromones[k].weight / 255.0 - o.pheromones[k].weight),
+                0.5 / 255 + 1e-12);
+    }
+    for (std::size_t k = 0; k < o.clusters.size(); ++k) {
+      EXPECT_LE(std::abs(state.clusters[k].radius * q - o.clusters[k].radius_m), tol);
+    }
+  }
+}
+
+TEST(Recorder, FullPaperLengthRunStaysWellUnderTenMegabytes) {
+  SyntheticRunParams p;  // 14 x 14 m, 16 robots, 48 resources, every 8 ticks = 0.5 s
+  p.duration_s = 3500;
+  const Recorded r = record(p, false);
+  RecordingReader reader(r.bytes);
+  EXPECT_EQ(reader.sample_count(), 7001u);
+  const double mb = r.bytes.size() / 1.0e6;
+  RecordProperty("recording_MB", std::to_string(mb));
+  std::printf("synthetic 3500 s ARPC-like run: %.2f MB (%.0f bytes per sample)\n", mb,
+              r.bytes.size() / 7001.0);
+  EXPECT_LT(mb, 3.0);  // base64 in the page adds a third: still well under 10 MB
+}
+
+TEST(Recorder, UnchangedLayersCostNothingPerSample) {
+  SyntheticRunParams p;
+  p.duration_s = 100;
+  SyntheticRun run(p);
+  Recorder with_layers(p.every_ticks), bare(p.every_ticks);
+  ClusterSnapshot big{1, {1, 1}, 2.0, 3, std::vector<Vec2>(500, Vec2{1, 2})};
+  test::play(
+      run, p.every_ticks, [&](const SceneInfo& s) { with_layers.on_start(s), bare.on_start(s); },
+      [&](const Snapshot& s) {
+        Snapshot plain = s;
+        plain.repulsive_points.clear(), plain.singletons.clear(), plain.clusters.clear();
+        plain.pheromones.clear(), plain.visit_grid = {};
+        bare.on_sample(plain);
+        plain.clusters = {big};
+        with_layers.on_sample(plain);
+      });
+  with_layers.finish({});
+  bare.finish({});
+  // One full copy of the cluster (500 members at <= 4 bytes + header) and nothing after.
+  EXPECT_LT(with_layers.bytes().size() - bare.bytes().size(), 2200u);
+  EXPECT_GT(with_layers.bytes().size() - bare.bytes().size(), 500u);
+}
+
+TEST(Recorder, RepeatedTickIsIgnored) {
+  SyntheticRunParams p;
+  p.duration_s = 10;
+  SyntheticRun run(p);
+  Recorder recorder(p.every_ticks);
+  recorder.on_start(run.scene());
+  const Snapshot s0 = run.sample(0), s1 = run.sample(8);
+  recorder.on_sample(s0);
+  recorder.on_sample(s1);
+  recorder.on_sample(s1);  // the final sample coinciding with a regular one
+  recorder.finish({});
+  EXPECT_EQ(RecordingReader(recorder.bytes()).sample_count(), 2u);
+}
+
+TEST(Recorder, RejectsCorruptRecordings) {
+  SyntheticRunParams p;
+  p.duration_s = 20;
+  Recorded r = record(p, false);
+  std::vector<std::uint8_t> bad = r.bytes;
+  bad[0] = 'X';
+  EXPECT_THROW(RecordingReader{bad}, RecordingError);
+  bad = r.bytes;
+  bad[4] = kRecordingVersion + 1;
+  EXPECT_THROW(RecordingReader{bad}, RecordingError);
+  bad.assign(r.bytes.begin(), r.bytes.begin() + r.bytes.size() / 2);
+  EXPECT_THROW(
+      {
+        RecordingReader reader(bad);
+        RecSample state;
+        while (reader.next(state)) {
+        }
+      },
+      RecordingError);
+  EXPECT_THROW(Recorder{0}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sf
