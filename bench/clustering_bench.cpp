@@ -98,11 +98,7 @@ void BM_ClusterMapUpdateCold(benchmark::State& state) {
   state.counters["refused"] = stats.merges_refused;
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_ClusterMapUpdateCold)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Arg(10000)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClusterMapUpdateCold)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 /// Steady state: most new points fall into existing clusters (step 1).
 void BM_ClusterMapUpdate(benchmark::State& state) { run_update_bench(state, {}); }
@@ -127,14 +123,19 @@ BENCHMARK(BM_ClusterMapUpdateAuthorsRule)
     ->Iterations(kUpdatesPerSimHour)
     ->Unit(benchmark::kMicrosecond);
 
-/// 1000 repulsion-target candidates against a warmed map (one robot's departure, worst case).
-void BM_InsideAny1000(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const ClusterMap map = warmed_map(n, {});
+std::vector<Vec2> candidate_targets(std::size_t n) {
   const double side = std::sqrt(static_cast<double>(n));
   std::vector<Vec2> queries(1000);
   Rng rng(3);
   for (Vec2& q : queries) q = {rng.uniform(0, side), rng.uniform(0, side)};
+  return queries;
+}
+
+/// 1000 repulsion-target candidates against a warmed map (one robot's departure, worst case).
+void BM_InsideAny1000(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const ClusterMap map = warmed_map(n, {});
+  const std::vector<Vec2> queries = candidate_targets(n);
   for (auto _ : state) {
     int inside = 0;
     for (const Vec2 q : queries) inside += map.inside_any(q);
@@ -143,6 +144,30 @@ void BM_InsideAny1000(benchmark::State& state) {
   state.counters["clusters"] = static_cast<double>(map.clusters().size());
 }
 BENCHMARK(BM_InsideAny1000)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+/// The same queries by a linear scan over the clusters, for comparison with the index.
+void BM_InsideAnyLinearScan1000(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const ClusterMap map = warmed_map(n, {});
+  const std::vector<Vec2> queries = candidate_targets(n);
+  for (auto _ : state) {
+    int inside = 0;
+    for (const Vec2 q : queries) {
+      for (const Cluster& c : map.clusters()) {
+        if (disc_contains(c.circle(), q)) {
+          ++inside;
+          break;
+        }
+      }
+    }
+    benchmark::DoNotOptimize(inside);
+  }
+}
+BENCHMARK(BM_InsideAnyLinearScan1000)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sf

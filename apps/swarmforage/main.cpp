@@ -1,13 +1,18 @@
 // swarmforage: parse the command line and call one function per subcommand.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "experiment/config.h"
+#include "experiment/export_command.h"
+#include "experiment/fidelity_bench.h"
+#include "experiment/report_command.h"
 #include "experiment/run_command.h"
+#include "experiment/sweep_command.h"
 
 namespace {
 
@@ -31,6 +36,58 @@ void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
   command->callback([&] { status = sf::run_command(run); });
 }
 
+void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
+  CLI::App* command = app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
+  command->add_option("file", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
+  command->add_option("--db", sweep.db, "result store (SQLite), created if missing")->required();
+  command->add_option("-j,--jobs", sweep.jobs, "worker threads (default: all cores)");
+  command->add_option("--replicates", sweep.replicates, "replicates per cell (overrides the file)");
+  command->add_option("--set", sweep.sets, "override a base key, e.g. --set run.max_time_s=4000")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_flag("--force-new-sweep", sweep.force_new_sweep,
+                    "add this sweep to a store that holds a different one");
+  command->add_flag("-q,--quiet", sweep.quiet, "no progress output");
+  command->callback([&] { status = sf::run_sweep_command(sweep); });
+}
+
+void add_export_command(CLI::App& app, sf::ExportOptions& options, int& status) {
+  CLI::App* command = app.add_subcommand("export", "write every table of a result store as CSV");
+  command->add_option("db", options.db, "result store")->required();
+  command->add_option("--csv", options.csv_dir, "output directory")->required();
+  command->callback([&] { status = sf::run_export_command(options); });
+}
+
+std::string analysis_dir() {
+  if (const char* dir = std::getenv("SWARMFORAGE_ANALYSIS")) return dir;
+  return std::string(SF_SOURCE_DIR) + "/analysis";
+}
+
+void add_report_command(CLI::App& app, sf::ReportOptions& options, int& status) {
+  CLI::App* command =
+      app.add_subcommand("report", "figures and tables of the paper from a result store (Python)");
+  command->add_option("db", options.db, "result store")->required();
+  command->add_option("--out", options.out_dir, "output directory")->required();
+  command->add_option("--sweep", options.sweep, "sweep name or id (default: the only one)");
+  command->add_option("--t-test", options.t_test, "welch (default) or student")
+      ->check(CLI::IsMember({"welch", "student"}));
+  command->callback([&] {
+    options.analysis_dir = analysis_dir();
+    status = sf::run_report_command(options);
+  });
+}
+
+void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int& status) {
+  CLI::App* command = app.add_subcommand(
+      "bench-fidelity", "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
+  options.reference_csv = std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
+  command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)");
+  command->add_option("--runs", options.runs, "number of seeds")->check(CLI::Range(2, 100000));
+  command->add_option("--first-seed", options.first_seed, "first seed")->check(CLI::NonNegativeNumber);
+  command->add_option("-j,--jobs", options.jobs, "threads (default: all cores)");
+  command->callback([&] { status = sf::run_fidelity_bench(options); });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,6 +97,14 @@ int main(int argc, char** argv) {
   int status = 0;
   sf::RunOptions run;
   add_run_command(app, run, status);
+  sf::SweepOptions sweep;
+  add_sweep_command(app, sweep, status);
+  sf::ExportOptions export_options;
+  add_export_command(app, export_options, status);
+  sf::ReportOptions report;
+  add_report_command(app, report, status);
+  sf::FidelityBenchOptions fidelity;
+  add_fidelity_command(app, fidelity, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

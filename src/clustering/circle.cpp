@@ -25,8 +25,8 @@ double intersection_area(const Circle& a, const Circle& b) {
   const double cos1 = std::clamp((d * d + r1 * r1 - r2 * r2) / (2.0 * d * r1), -1.0, 1.0);
   const double cos2 = std::clamp((d * d + r2 * r2 - r1 * r1) / (2.0 * d * r2), -1.0, 1.0);
   const double kite = (-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2);
-  const double area = r1 * r1 * std::acos(cos1) + r2 * r2 * std::acos(cos2) -
-                      0.5 * std::sqrt(std::max(0.0, kite));
+  const double area =
+      r1 * r1 * std::acos(cos1) + r2 * r2 * std::acos(cos2) - 0.5 * std::sqrt(std::max(0.0, kite));
   return std::clamp(area, 0.0, circle_area(r2));
 }
 

@@ -89,8 +89,8 @@ void CircleIndex::note_changed(std::uint32_t index, const Circle& circle) {
   if (index < circle_count_) {
     const Box now = box_of(circle);
     const Box& was = indexed_box_[index];
-    const bool fits =
-        now.lo.x >= was.lo.x && now.lo.y >= was.lo.y && now.hi.x <= was.hi.x && now.hi.y <= was.hi.y;
+    const bool fits = now.lo.x >= was.lo.x && now.lo.y >= was.lo.y && now.hi.x <= was.hi.x &&
+                      now.hi.y <= was.hi.y;
     if (fits) return;
   }
   in_overflow_[index] = 1;

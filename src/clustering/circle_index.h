@@ -84,13 +84,13 @@ class CircleIndex {
   double inv_cell_ = 1.0;
   int cells_x_ = 1;
   int cells_y_ = 1;
-  std::size_t circle_count_ = 0;          ///< circles listed in the cells
+  std::size_t circle_count_ = 0;           ///< circles listed in the cells
   std::vector<std::uint32_t> cell_start_;  ///< CSR offsets (cells + 1)
   std::vector<std::uint32_t> entries_;     ///< circle indices per cell
   std::vector<Box> indexed_box_;           ///< box each listed circle was indexed with
   std::vector<std::uint8_t> in_overflow_;  ///< per index: already on the overflow list
   std::vector<std::uint32_t> overflow_;
-  std::vector<std::uint32_t> cursor_;      ///< build scratch
+  std::vector<std::uint32_t> cursor_;  ///< build scratch
   std::size_t changes_ = 0;
 };
 

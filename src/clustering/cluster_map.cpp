@@ -111,7 +111,8 @@ void ClusterMap::absorb_into_clusters(UpdateStats& stats) {
     const std::int64_t k = first_cluster_containing(p, slack_m);
     if (k < 0) return false;
     Cluster& c = clusters_[k];
-    if (touched_from_[k] == kUntouched) touched_from_[k] = static_cast<std::uint32_t>(c.members.size());
+    if (touched_from_[k] == kUntouched)
+      touched_from_[k] = static_cast<std::uint32_t>(c.members.size());
     c.members.push_back(p);
     ++c.visits;
     return true;
@@ -135,6 +136,7 @@ void ClusterMap::absorb_into_clusters(UpdateStats& stats) {
     fit_to_members(clusters_[k], touched_from_[k], clusters_[k].radius_m);
     index_.note_changed(static_cast<std::uint32_t>(k), clusters_[k].circle());
   }
+  maybe_rebuild_index();
 }
 
 std::int64_t ClusterMap::first_cluster_containing(Vec2 p, double slack_m) const {
@@ -229,6 +231,7 @@ bool ClusterMap::try_merge(Cluster& nc, UpdateStats& stats) {
     merge_into(old, std::move(nc));
     index_.note_changed(k, old.circle());
     ++stats.merges_accepted;
+    maybe_rebuild_index();
     return true;
   }
   return false;
@@ -279,6 +282,11 @@ void ClusterMap::append_cluster(Cluster&& cluster) {
   clusters_.push_back(std::move(cluster));
   const auto k = static_cast<std::uint32_t>(clusters_.size() - 1);
   index_.note_changed(k, clusters_.back().circle());
+  maybe_rebuild_index();
+}
+
+/// Keeps the index's linear overflow list short relative to the number of clusters.
+void ClusterMap::maybe_rebuild_index() {
   if (index_.changes_since_rebuild() > kIndexSlackBase + clusters_.size() / kIndexSlackDivisor) {
     rebuild_index();
   }

@@ -12,8 +12,17 @@
 // - Step 3b tries the overlapping clusters oldest first and merges into the first one the
 //   merge rule accepts; a merge takes the visit-weighted mean of the centres and the smallest
 //   radius about that centre that encloses both circles (never below the older radius).
-// - A new cluster is added as is (no further merge checks) when no merge is accepted.
+// - Step 3b sees every cluster present at that moment, including 3a pairs and new clusters
+//   added earlier in the same update. A new cluster that no merge accepts absorbs the
+//   singletons within its radius + growth slack, is refitted, and is added.
+// - Visit counts are the paper's v_i: one per point that joined, summed on merges.
 // - update() with no pending points does nothing, as in the authors' code.
+// Cost of one update: about O(n log n) in n = new points + stored singletons + clusters
+// (grids over points, singletons and circles), plus O(hull) per touched cluster; it does
+// not grow with the number of member points the clusters hold (see Cluster::hull).
+// Not implemented from the authors' code (arpc-reference.md §1.6): the merge test during
+// step-1 absorption, double-counted visits, step 3a/3b re-absorption and step 3b
+// pairwise consolidation, the 172bc8e "max size" and nested-cluster rules.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -86,18 +95,18 @@ struct Cluster {
 };
 
 struct UpdateStats {
-  std::uint32_t new_points = 0;            ///< points consumed by this update
-  std::uint32_t points_absorbed = 0;       ///< step 1: new points joined to clusters
-  std::uint32_t singletons_absorbed = 0;   ///< steps 1 and 3b: memoised singletons joined
-  std::uint32_t dbscan_clusters = 0;       ///< step 2: clusters found among new points
-  std::uint32_t dbscan_points = 0;         ///< step 2: new points in those clusters
-  std::uint32_t pair_clusters = 0;         ///< step 3a: noise point + singleton clusters
-  std::uint32_t singletons_memoised = 0;   ///< step 3a: noise points stored as singletons
-  std::uint32_t merges_accepted = 0;       ///< step 3b
-  std::uint32_t merges_refused = 0;        ///< step 3b: overlapping pairs the rule refused
-  std::uint32_t clusters_added = 0;        ///< clusters appended (3a pairs + unmerged 3b)
-  std::uint32_t cluster_count = 0;         ///< after the update
-  std::uint32_t singleton_count = 0;       ///< after the update
+  std::uint32_t new_points = 0;           ///< points consumed by this update
+  std::uint32_t points_absorbed = 0;      ///< step 1: new points joined to clusters
+  std::uint32_t singletons_absorbed = 0;  ///< steps 1 and 3b: memoised singletons joined
+  std::uint32_t dbscan_clusters = 0;      ///< step 2: clusters found among new points
+  std::uint32_t dbscan_points = 0;        ///< step 2: new points in those clusters
+  std::uint32_t pair_clusters = 0;        ///< step 3a: noise point + singleton clusters
+  std::uint32_t singletons_memoised = 0;  ///< step 3a: noise points stored as singletons
+  std::uint32_t merges_accepted = 0;      ///< step 3b
+  std::uint32_t merges_refused = 0;       ///< step 3b: overlapping pairs the rule refused
+  std::uint32_t clusters_added = 0;       ///< clusters appended (3a pairs + unmerged 3b)
+  std::uint32_t cluster_count = 0;        ///< after the update
+  std::uint32_t singleton_count = 0;      ///< after the update
 };
 
 class ClusterMap {
@@ -138,6 +147,7 @@ class ClusterMap {
   std::int64_t oldest_alive_singleton_within(Vec2 p, double radius_m) const;
   void append_cluster(Cluster&& cluster);
   void rebuild_index();
+  void maybe_rebuild_index();
   void fit_to_members(Cluster& c, std::size_t first_new, double min_radius_m);
   void merge_into(Cluster& a, Cluster&& b);
   void ensure_hull(Cluster& c, std::size_t known);

@@ -9,7 +9,6 @@ namespace {
 /// > 0 when o -> a -> b turns counter-clockwise.
 double turn(Vec2 o, Vec2 a, Vec2 b) { return (a - o).cross(b - o); }
 
-
 }  // namespace
 
 void convex_hull(std::vector<Vec2>& points, std::vector<Vec2>& hull) {

@@ -1,13 +1,12 @@
 #include "experiment/export.h"
 
+#include <fmt/format.h>
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "experiment/config.h"
 #include "experiment/store.h"
@@ -20,10 +19,14 @@ namespace fs = std::filesystem;
 
 std::string cell_text(const SqliteStatement& row, int column) {
   switch (row.column_type(column)) {
-    case SQLITE_NULL: return "";
-    case SQLITE_INTEGER: return std::to_string(row.column_int64(column));
-    case SQLITE_FLOAT: return format_real(row.column_double(column));
-    default: return csv_field(row.column_text(column));
+    case SQLITE_NULL:
+      return "";
+    case SQLITE_INTEGER:
+      return std::to_string(row.column_int64(column));
+    case SQLITE_FLOAT:
+      return format_real(row.column_double(column));
+    default:
+      return csv_field(row.column_text(column));
   }
 }
 
@@ -37,8 +40,8 @@ void check_tables(SqliteDb& db) {
   }
   for (const auto& table : kStoreTables)
     if (std::find(names.begin(), names.end(), table.name) == names.end())
-      throw StoreError(fmt::format("{}: not a swarmforage result store (no {} table)", db.path(),
-                                   table.name));
+      throw StoreError(
+          fmt::format("{}: not a swarmforage result store (no {} table)", db.path(), table.name));
 }
 
 SqliteDb open_store_read_only(const std::string& db_path) {
@@ -75,8 +78,8 @@ std::string csv_field(std::string_view text) {
 
 void write_table_csv(SqliteDb& db, std::string_view table, std::ostream& out,
                      const std::vector<std::string>& omit_columns) {
-  SqliteStatement rows(db, fmt::format("SELECT * FROM {} ORDER BY {}", sql_identifier(table),
-                                       order_of(table)));
+  SqliteStatement rows(
+      db, fmt::format("SELECT * FROM {} ORDER BY {}", sql_identifier(table), order_of(table)));
   std::vector<int> columns;
   for (int c = 0; c < rows.column_count(); ++c)
     if (std::find(omit_columns.begin(), omit_columns.end(), rows.column_name(c)) ==

@@ -1,8 +1,8 @@
 #include "experiment/export_command.h"
 
-#include <filesystem>
-
 #include <fmt/format.h>
+
+#include <filesystem>
 
 #include "experiment/export.h"
 #include "experiment/store.h"

@@ -1,8 +1,8 @@
 #include "experiment/result_json.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "core/hash.h"
 #include "experiment/config.h"
@@ -13,14 +13,26 @@ std::string json_string(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += c;
+        if (static_cast<unsigned char>(c) < 0x20)
+          out += fmt::format("\\u{:04x}", c);
+        else
+          out += c;
     }
   }
   return out + "\"";
@@ -75,11 +87,11 @@ std::string events_json(const std::vector<ResourceEvent>& events) {
   std::string out = "[";
   for (size_t i = 0; i < events.size(); ++i) {
     const auto& e = events[i];
-    out += fmt::format("{}{{\"time_s\": {}, \"kind\": \"{}\", \"robot\": {}, \"resource\": {}, "
-                       "\"x_m\": {}, \"y_m\": {}}}",
-                       i ? ", " : "", json_number(e.time_s),
-                       e.kind == EventKind::kPickup ? "pickup" : "delivery", e.robot, e.resource,
-                       json_number(e.position.x), json_number(e.position.y));
+    out += fmt::format(
+        "{}{{\"time_s\": {}, \"kind\": \"{}\", \"robot\": {}, \"resource\": {}, "
+        "\"x_m\": {}, \"y_m\": {}}}",
+        i ? ", " : "", json_number(e.time_s), e.kind == EventKind::kPickup ? "pickup" : "delivery",
+        e.robot, e.resource, json_number(e.position.x), json_number(e.position.y));
   }
   return out + "]";
 }
@@ -92,8 +104,9 @@ std::string run_result_json(const SimConfig& config, const RunResult& result) {
   out += fmt::format("  \"config_hash\": \"{}\",\n", hex64(config_hash(config)));
   out += fmt::format("  \"algorithm\": {},\n",
                      json_string(kAlgorithmNames[static_cast<size_t>(config.swarm.algorithm)]));
-  out += fmt::format("  \"distribution\": {},\n",
-                     json_string(kDistributionNames[static_cast<size_t>(config.resources.distribution)]));
+  out += fmt::format(
+      "  \"distribution\": {},\n",
+      json_string(kDistributionNames[static_cast<size_t>(config.resources.distribution)]));
   out += fmt::format("  \"arena_m\": {},\n  \"robots\": {},\n  \"ticks_per_second\": {},\n",
                      json_number(config.arena.size_m), config.swarm.robots,
                      config.run.ticks_per_second);
@@ -105,8 +118,7 @@ std::string run_result_json(const SimConfig& config, const RunResult& result) {
   out += fmt::format("  \"last_pickup_s\": {},\n", json_optional(result.last_pickup_s));
   out += fmt::format("  \"completion_s\": {},\n", json_optional(result.completion_s));
   out += fmt::format("  \"wall_s\": {},\n", json_number(result.wall_s));
-  out += fmt::format("  \"milestones_s\": {},\n",
-                     milestones_json(result.pickup_milestones_s));
+  out += fmt::format("  \"milestones_s\": {},\n", milestones_json(result.pickup_milestones_s));
   out += fmt::format("  \"delivery_milestones_s\": {},\n",
                      milestones_json(result.delivery_milestones_s));
   out += fmt::format("  \"pickups_s\": {},\n", times_json(result.pickup_times_s()));

@@ -25,9 +25,9 @@ struct FinishedRun {
 using SimulateFn = std::function<RunResult(const SimConfig&)>;
 
 struct RunnerOptions {
-  int jobs = 1;                              ///< worker threads (capped at the pending runs)
-  const std::atomic<bool>* stop = nullptr;   ///< once true, no further run is started
-  SimulateFn simulate;                       ///< the simulator (sf::simulate in production)
+  int jobs = 1;                                ///< worker threads (capped at the pending runs)
+  const std::atomic<bool>* stop = nullptr;     ///< once true, no further run is started
+  SimulateFn simulate;                         ///< the simulator (sf::simulate in production)
   std::chrono::milliseconds idle_period{100};  ///< on_idle is called at least this often
 };
 

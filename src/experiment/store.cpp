@@ -1,12 +1,11 @@
 #include "experiment/store.h"
 
+#include <fmt/format.h>
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <fstream>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "core/hash.h"
 #include "experiment/result_json.h"
@@ -40,10 +39,13 @@ constexpr int kRunFixedColumns = 15;
 
 std::string_view sql_type(FieldKind kind) {
   switch (kind) {
-    case FieldKind::kReal: return "REAL";
+    case FieldKind::kReal:
+      return "REAL";
     case FieldKind::kInteger:
-    case FieldKind::kBoolean: return "INTEGER";
-    case FieldKind::kChoice: return "TEXT";
+    case FieldKind::kBoolean:
+      return "INTEGER";
+    case FieldKind::kChoice:
+      return "TEXT";
   }
   return "TEXT";
 }
@@ -90,9 +92,10 @@ void check_existing_store(SqliteDb& db) {
   const auto tables = table_names(db);
   if (tables.empty()) return;
   if (!tables.count("meta") || !tables.count("runs") || !tables.count("sweeps"))
-    throw StoreError(fmt::format("{}: an SQLite database but not a swarmforage result store "
-                                 "(no meta/sweeps/runs tables); use a new --db file",
-                                 db.path()));
+    throw StoreError(
+        fmt::format("{}: an SQLite database but not a swarmforage result store "
+                    "(no meta/sweeps/runs tables); use a new --db file",
+                    db.path()));
   SqliteStatement query(db, "SELECT value FROM meta WHERE key = 'schema_version'");
   const std::string version = query.step() ? query.column_text(0) : "none";
   if (version != std::to_string(kStoreSchemaVersion))
@@ -109,9 +112,10 @@ void ensure_schema(SqliteDb& db, const std::vector<ConfigEntry>& entries) {
     if (!existing.count(e.key))
       db.exec(fmt::format("ALTER TABLE runs ADD COLUMN {} {}", sql_identifier(e.key),
                           sql_type(e.kind)));
-  db.exec(fmt::format("INSERT OR IGNORE INTO meta VALUES ('schema_version', '{}'), "
-                      "('created_by', '{}')",
-                      kStoreSchemaVersion, kCreatedBy));
+  db.exec(
+      fmt::format("INSERT OR IGNORE INTO meta VALUES ('schema_version', '{}'), "
+                  "('created_by', '{}')",
+                  kStoreSchemaVersion, kCreatedBy));
   transaction.commit();
 }
 
@@ -126,10 +130,18 @@ void open_pragmas(SqliteDb& db) {
 
 void bind_entry(SqliteStatement& statement, int index, const ConfigEntry& entry) {
   switch (entry.kind) {
-    case FieldKind::kReal: statement.bind(index, entry.number); break;
-    case FieldKind::kInteger: statement.bind(index, std::int64_t{std::stoll(entry.text)}); break;
-    case FieldKind::kBoolean: statement.bind(index, std::int64_t{entry.number != 0.0}); break;
-    case FieldKind::kChoice: statement.bind(index, std::string_view(entry.text)); break;
+    case FieldKind::kReal:
+      statement.bind(index, entry.number);
+      break;
+    case FieldKind::kInteger:
+      statement.bind(index, std::int64_t{std::stoll(entry.text)});
+      break;
+    case FieldKind::kBoolean:
+      statement.bind(index, std::int64_t{entry.number != 0.0});
+      break;
+    case FieldKind::kChoice:
+      statement.bind(index, std::string_view(entry.text));
+      break;
   }
 }
 
@@ -246,7 +258,7 @@ StoredSweep ResultStore::add_sweep(const SweepRecord& r) {
                          "axes, replicates, seed, total_runs, first_run_id) VALUES (?, ?, ?, ?, ?, "
                          "?, ?, ?, ?, (SELECT COALESCE(MAX(first_run_id + total_runs), 1) FROM "
                          "sweeps))");
-  const std::string_view texts[] = {r.name,        r.file_path, r.file_text,
+  const std::string_view texts[] = {r.name,       r.file_path,   r.file_text,
                                     r.sweep_hash, r.base_config, r.axes};
   for (int i = 0; i < 6; ++i) insert.bind(i + 1, texts[i]);
   insert.bind(7, r.replicates);
@@ -270,8 +282,8 @@ std::vector<std::int64_t> ResultStore::done_runs(std::int64_t sweep_id) {
   return out;
 }
 
-bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run,
-                            const RunResult& result, std::string_view error) {
+bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run, const RunResult& result,
+                            std::string_view error) {
   impl_->prepare();
   const std::int64_t run_id = sweep.first_run_id + run.run_index;
   SqliteTransaction transaction(impl_->db);
@@ -279,6 +291,10 @@ bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run,
   if (status == "done") return false;
   if (status) impl_->delete_run(run_id);
   impl_->write_row(run_id, sweep.sweep_id, run, result, error);
+  if (!error.empty()) {  // a failed run has no events worth storing
+    transaction.commit();
+    return true;
+  }
   impl_->write_milestones(run_id, "pickup", result.pickup_milestones_s);
   impl_->write_milestones(run_id, "delivery", result.delivery_milestones_s);
   impl_->write_times(*impl_->insert_pickup, run_id, result.pickup_times_s());
@@ -288,16 +304,16 @@ bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run,
 }
 
 SweepRecord make_sweep_record(const SweepSpec& spec) {
-  return {spec.name,          spec.file_path,        spec.file_text,
-          sweep_hash(spec),   config_to_toml(spec.base), axes_json(spec),
-          spec.replicates,    spec.seed,             spec.run_count()};
+  return {
+      spec.name,       spec.file_path,  spec.file_text, sweep_hash(spec), config_to_toml(spec.base),
+      axes_json(spec), spec.replicates, spec.seed,      spec.run_count()};
 }
 
 bool has_sqlite_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char header[16] = {};
-  return in.read(header, sizeof header) && std::string_view(header, 16) ==
-                                                std::string_view("SQLite format 3\0", 16);
+  return in.read(header, sizeof header) &&
+         std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
 }
 
 }  // namespace sf

@@ -67,7 +67,8 @@ class ResultStore {
   /// run_index of every run of the sweep with status 'done', ascending.
   std::vector<std::int64_t> done_runs(std::int64_t sweep_id);
   /// Writes one run in one transaction, replacing an earlier failed attempt. `error`
-  /// non-empty marks the run 'failed' (the message goes to extras.error). Returns false
+  /// non-empty marks the run 'failed' (the message goes to extras.error; no milestones,
+  /// pickups or deliveries rows). Returns false
   /// (and writes nothing) if the run is already 'done'.
   bool write_run(const StoredSweep& sweep, const SweepRun& run, const RunResult& result,
                  std::string_view error = {});

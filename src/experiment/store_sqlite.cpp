@@ -1,8 +1,7 @@
 #include "experiment/store_sqlite.h"
 
-#include <sqlite3.h>
-
 #include <fmt/format.h>
+#include <sqlite3.h>
 
 namespace sf {
 
@@ -11,8 +10,8 @@ constexpr int kBusyTimeout_ms = 10'000;
 }
 
 SqliteDb::SqliteDb(const std::string& path, Mode mode) : path_(path) {
-  const int flags = mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY
-                                            : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int flags =
+      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -39,8 +38,8 @@ void SqliteDb::fail(std::string_view what) const {
 }
 
 SqliteStatement::SqliteStatement(SqliteDb& db, const std::string& sql) : db_(db) {
-  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), static_cast<int>(sql.size()), &stmt_,
-                         nullptr) != SQLITE_OK)
+  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr) !=
+      SQLITE_OK)
     db.fail("cannot prepare a statement");
 }
 
@@ -60,8 +59,10 @@ void SqliteStatement::bind(int index, std::string_view text) {
                                SQLITE_TRANSIENT));
 }
 void SqliteStatement::bind(int index, const std::optional<double>& value) {
-  if (value) bind(index, *value);
-  else bind_null(index);
+  if (value)
+    bind(index, *value);
+  else
+    bind_null(index);
 }
 void SqliteStatement::bind_null(int index) { check_bind(sqlite3_bind_null(stmt_, index)); }
 

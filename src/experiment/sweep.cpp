@@ -30,8 +30,7 @@ std::string describe_cell(const SweepSpec& spec, std::int64_t cell_index) {
   const auto indices = cell_value_indices(spec, cell_index);
   std::string text;
   for (std::size_t a = 0; a < spec.axes.size(); ++a)
-    text += fmt::format("{}{}={}", a ? ", " : "", spec.axes[a].key,
-                        spec.axes[a].texts[indices[a]]);
+    text += fmt::format("{}{}={}", a ? ", " : "", spec.axes[a].key, spec.axes[a].texts[indices[a]]);
   return text;
 }
 
@@ -67,10 +66,9 @@ SweepRun sweep_run(const SweepSpec& spec, std::int64_t run_index) {
 
 void validate_sweep_cells(const SweepSpec& spec) {
   for (std::int64_t cell = 0; cell < spec.cell_count(); ++cell) {
-    const std::string origin =
-        spec.axes.empty() ? spec.file_path
-                          : fmt::format("{}: cell {} ({})", spec.file_path, cell,
-                                        describe_cell(spec, cell));
+    const std::string origin = spec.axes.empty() ? spec.file_path
+                                                 : fmt::format("{}: cell {} ({})", spec.file_path,
+                                                               cell, describe_cell(spec, cell));
     validate_config(sweep_run(spec, cell * spec.replicates).config, origin);
   }
 }

@@ -42,7 +42,7 @@ struct SweepSpec {
 
 /// Command-line changes applied while loading (they take part in the sweep hash).
 struct SweepOverrides {
-  std::vector<std::string> sets;          ///< "key=value", applied to the base config
+  std::vector<std::string> sets;           ///< "key=value", applied to the base config
   std::optional<std::int64_t> replicates;  ///< replaces [sweep] replicates
 };
 

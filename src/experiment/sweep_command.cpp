@@ -1,13 +1,12 @@
 #include "experiment/sweep_command.h"
 
-#include <csignal>
+#include <fmt/format.h>
 
 #include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "experiment/progress.h"
 #include "experiment/runner.h"
@@ -70,9 +69,8 @@ void check_db_target(const std::string& db) {
   if (fs::is_directory(db, error))
     throw ConfigError(fmt::format("{}: is a directory; --db needs a store file", db));
   if (fs::file_size(db, error) > 0 && !has_sqlite_header(db))
-    throw ConfigError(
-        fmt::format("{}: not an SQLite database; refusing to write into it (choose another --db)",
-                    db));
+    throw ConfigError(fmt::format(
+        "{}: not an SQLite database; refusing to write into it (choose another --db)", db));
 }
 
 /// The stored sweep with the same hash, a new sweep in an empty store (or with --force-new-sweep);
@@ -123,8 +121,8 @@ PreparedSweep prepare(const SweepOptions& options) {
 
 std::string describe_failure(const SweepSpec& spec, const FinishedRun& f) {
   const std::string cell = spec.axes.empty() ? "" : describe_cell(spec, f.run.cell_index) + ", ";
-  return fmt::format("{}: run {} ({}replicate {}, seed {}) failed: {}", spec.name,
-                     f.run.run_index, cell, f.run.replicate, f.run.config.run.seed, f.error);
+  return fmt::format("{}: run {} ({}replicate {}, seed {}) failed: {}", spec.name, f.run.run_index,
+                     cell, f.run.replicate, f.run.config.run.seed, f.error);
 }
 
 int summarize(const PreparedSweep& p, const Progress& progress, const RunnerStats& stats,
@@ -132,18 +130,22 @@ int summarize(const PreparedSweep& p, const Progress& progress, const RunnerStat
   const auto& name = p.spec.name;
   const std::int64_t total = p.spec.run_count();
   if (stats.stopped && g_stop_signal != 0) {
-    fmt::print(stderr, "{}: interrupted; {}/{} runs done in {}, {} left: run the same command to "
-                       "resume\n", name, progress.done(), total, p.store->path(),
-               total - progress.done());
+    fmt::print(stderr,
+               "{}: interrupted; {}/{} runs done in {}, {} left: run the same command to "
+               "resume\n",
+               name, progress.done(), total, p.store->path(), total - progress.done());
     return 128 + g_stop_signal.load();
   }
-  fmt::print(stderr, "{}: {}/{} runs done ({} now, {} failed) in {:.1f} s, {:.2f} runs/s on {} "
-                     "thread(s) -> {}\n", name, progress.done() - progress.failed(), total,
-             progress.finished_now(), progress.failed(), progress.elapsed_s(),
-             progress.rate_per_s(), jobs, p.store->path());
+  fmt::print(stderr,
+             "{}: {}/{} runs done ({} now, {} failed) in {:.1f} s, {:.2f} runs/s on {} "
+             "thread(s) -> {}\n",
+             name, progress.done() - progress.failed(), total, progress.finished_now(),
+             progress.failed(), progress.elapsed_s(), progress.rate_per_s(), jobs, p.store->path());
   if (progress.failed() == 0) return 0;
-  fmt::print(stderr, "{}: {} run(s) failed (status 'failed', message in extras.error); run the "
-                     "same command to retry them\n", name, progress.failed());
+  fmt::print(stderr,
+             "{}: {} run(s) failed (status 'failed', message in extras.error); run the "
+             "same command to retry them\n",
+             name, progress.failed());
   return 1;
 }
 
@@ -156,10 +158,12 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
   }
   const int jobs = static_cast<int>(std::min<std::size_t>(p.jobs, p.pending.size()));
   if (!options.quiet)
-    fmt::print(stderr, "{}: {} runs ({} cells x {} replicates), {} done, running {} on {} "
-                       "thread(s) -> {}\n", p.spec.name, total, p.spec.cell_count(),
-               p.spec.replicates, total - static_cast<std::int64_t>(p.pending.size()),
-               p.pending.size(), jobs, p.store->path());
+    fmt::print(stderr,
+               "{}: {} runs ({} cells x {} replicates), {} done, running {} on {} "
+               "thread(s) -> {}\n",
+               p.spec.name, total, p.spec.cell_count(), p.spec.replicates,
+               total - static_cast<std::int64_t>(p.pending.size()), p.pending.size(), jobs,
+               p.store->path());
   StopSignals signals;
   Progress progress(p.spec.name, total, total - static_cast<std::int64_t>(p.pending.size()),
                     progress_style_for(stderr, options.quiet));
@@ -172,8 +176,10 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
   };
   auto on_idle = [&] {
     if (g_stop_requested && !announced_stop) {
-      progress.message(fmt::format("{}: stopping: finishing the runs in flight (again to abort "
-                                   "at once; finished runs are kept)", p.spec.name));
+      progress.message(
+          fmt::format("{}: stopping: finishing the runs in flight (again to abort "
+                      "at once; finished runs are kept)",
+                      p.spec.name));
       announced_stop = true;
     }
     progress.refresh();

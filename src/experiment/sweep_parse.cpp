@@ -1,12 +1,12 @@
 // Parsing of sweep files (TOML): the base sections go through set_config_value, the
 // [sweep] table is read here. Every error is one line starting with "file:line".
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
-
-#include <fmt/format.h>
 
 #include "experiment/sweep.h"
 
@@ -77,11 +77,11 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
   reject_run_seed(key, axis.origin);
   const auto* list = node.as_array();
   if (!list)
-    throw ConfigError(fmt::format("{}: axis '{}': expected a list of values, e.g. [1, 2]",
-                                  axis.origin, key));
+    throw ConfigError(
+        fmt::format("{}: axis '{}': expected a list of values, e.g. [1, 2]", axis.origin, key));
   if (list->empty())
-    throw ConfigError(fmt::format("{}: axis '{}': empty list (give at least one value)",
-                                  axis.origin, key));
+    throw ConfigError(
+        fmt::format("{}: axis '{}': empty list (give at least one value)", axis.origin, key));
   SimConfig scratch;
   for (const auto& element : *list) {
     const std::string origin = origin_of(file, element);
@@ -104,7 +104,8 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
 void collect_axes(std::string_view file, const toml::table& table, const std::string& prefix,
                   std::vector<std::pair<toml::source_position, SweepAxis>>& out) {
   for (const auto& [name, node] : table) {
-    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     if (const auto* nested = node.as_table()) {
       collect_axes(file, *nested, key, out);
       continue;
@@ -116,8 +117,8 @@ void collect_axes(std::string_view file, const toml::table& table, const std::st
 std::vector<SweepAxis> parse_axes(std::string_view file, const toml::node& node) {
   const auto* table = node.as_table();
   if (!table)
-    throw ConfigError(fmt::format("{}: 'sweep.axes' must be a table of key = [values]",
-                                  origin_of(file, node)));
+    throw ConfigError(
+        fmt::format("{}: 'sweep.axes' must be a table of key = [values]", origin_of(file, node)));
   std::vector<std::pair<toml::source_position, SweepAxis>> found;
   collect_axes(file, *table, "", found);
   // toml++ tables are sorted by key; the file order decides which axis is outermost.
@@ -133,16 +134,15 @@ std::int64_t integer_in(const toml::node& node, std::string_view origin, std::st
                         std::int64_t min, std::int64_t max) {
   const auto* value = node.as_integer();
   if (!value || value->get() < min || value->get() > max)
-    throw ConfigError(fmt::format("{}: key '{}': expected an integer in [{}, {}]", origin, key,
-                                  min, max));
+    throw ConfigError(
+        fmt::format("{}: key '{}': expected an integer in [{}, {}]", origin, key, min, max));
   return value->get();
 }
 
 /// Reads [sweep]; returns true if it set replicates.
 bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node& node) {
   const auto* table = node.as_table();
-  if (!table)
-    throw ConfigError(fmt::format("{}: 'sweep' must be a table", origin_of(file, node)));
+  if (!table) throw ConfigError(fmt::format("{}: 'sweep' must be a table", origin_of(file, node)));
   bool have_replicates = false;
   for (const auto& [name, value] : *table) {
     const std::string origin = origin_of(file, value);
@@ -172,8 +172,8 @@ toml::table parse_toml(std::string_view text, std::string_view file) {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", file, where.line,
-                                  where.column, e.description()));
+    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", file, where.line, where.column,
+                                  e.description()));
   }
 }
 
@@ -212,9 +212,9 @@ SweepSpec parse_sweep_text(std::string_view text, std::string_view file_path,
   const toml::table root = parse_toml(text, file_path);
   const toml::node* sweep = root.get("sweep");
   if (!sweep)
-    throw ConfigError(fmt::format(
-        "{}: no [sweep] table (a sweep file needs [sweep] replicates and [sweep.axes])",
-        file_path));
+    throw ConfigError(
+        fmt::format("{}: no [sweep] table (a sweep file needs [sweep] replicates and [sweep.axes])",
+                    file_path));
   bool have_replicates = apply_sweep_table(spec, file_path, *sweep);
   for (const auto& [section, node] : root)
     if (section.str() != "sweep") apply_base_section(spec.base, file_path, section.str(), node);

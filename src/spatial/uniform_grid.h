@@ -69,9 +69,8 @@ class UniformGrid {
   /// query square [p - r, p + r] touches (a superset of the points within r).
   template <class Fn>
   void for_each_candidate(Vec2 p, double radius_m, Fn&& fn) const {
-    visit_slots(cell_range(p, radius_m), [&](std::uint32_t slot) {
-      return invoke(fn, indices_[slot]);
-    });
+    visit_slots(cell_range(p, radius_m),
+                [&](std::uint32_t slot) { return invoke(fn, indices_[slot]); });
   }
 
   /// Number of live points within radius_m of p (inclusive).
@@ -153,12 +152,12 @@ class UniformGrid {
   int cells_x_ = 1;
   int cells_y_ = 1;
   std::size_t live_count_ = 0;
-  std::vector<std::uint32_t> cell_start_;    ///< first slot of each cell (cell_count + 1)
-  std::vector<std::uint32_t> cell_end_;      ///< one past the last live slot of each cell
-  std::vector<Index> indices_;               ///< point index per slot
-  std::vector<Vec2> sorted_points_;          ///< position per slot
-  std::vector<std::uint32_t> slot_of_index_; ///< slot per point index, kDeadSlot if removed
-  std::vector<std::uint32_t> cell_of_index_; ///< cell per point index (build scratch too)
+  std::vector<std::uint32_t> cell_start_;     ///< first slot of each cell (cell_count + 1)
+  std::vector<std::uint32_t> cell_end_;       ///< one past the last live slot of each cell
+  std::vector<Index> indices_;                ///< point index per slot
+  std::vector<Vec2> sorted_points_;           ///< position per slot
+  std::vector<std::uint32_t> slot_of_index_;  ///< slot per point index, kDeadSlot if removed
+  std::vector<std::uint32_t> cell_of_index_;  ///< cell per point index (build scratch too)
 };
 
 }  // namespace sf

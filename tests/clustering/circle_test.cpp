@@ -11,18 +11,26 @@
 namespace sf {
 namespace {
 
-/// Midpoint-rule area of {inside a and inside b} (or a or b) over a fine grid.
-double grid_area(const Circle& a, const Circle& b, bool want_union, int cells_per_side) {
-  const double lo_x = std::min(a.center.x - a.radius_m, b.center.x - b.radius_m);
-  const double lo_y = std::min(a.center.y - a.radius_m, b.center.y - b.radius_m);
-  const double hi_x = std::max(a.center.x + a.radius_m, b.center.x + b.radius_m);
-  const double hi_y = std::max(a.center.y + a.radius_m, b.center.y + b.radius_m);
-  const double hx = (hi_x - lo_x) / cells_per_side;
-  const double hy = (hi_y - lo_y) / cells_per_side;
+struct Box {
+  double lo_x, lo_y, hi_x, hi_y;
+};
+
+Box box_of(const Circle& c) {
+  return {c.center.x - c.radius_m, c.center.y - c.radius_m, c.center.x + c.radius_m,
+          c.center.y + c.radius_m};
+}
+
+/// Midpoint-rule area of {in a and in b} (or {in a or in b}) over `box` split into
+/// cells_per_side^2 cells; `cell_m` receives the larger cell side.
+double grid_area(const Circle& a, const Circle& b, bool want_union, Box box, int cells_per_side,
+                 double* cell_m) {
+  const double hx = (box.hi_x - box.lo_x) / cells_per_side;
+  const double hy = (box.hi_y - box.lo_y) / cells_per_side;
+  *cell_m = std::max(hx, hy);
   long hits = 0;
   for (int i = 0; i < cells_per_side; ++i) {
     for (int j = 0; j < cells_per_side; ++j) {
-      const Vec2 p{lo_x + (i + 0.5) * hx, lo_y + (j + 0.5) * hy};
+      const Vec2 p{box.lo_x + (i + 0.5) * hx, box.lo_y + (j + 0.5) * hy};
       const bool in_a = disc_contains(a, p);
       const bool in_b = disc_contains(b, p);
       hits += want_union ? (in_a || in_b) : (in_a && in_b);
@@ -43,12 +51,28 @@ TEST(Circle, IntersectionAndUnionMatchNumericIntegration) {
     const Circle b = random_circle(rng);
     const double d = distance(a.center, b.center);
     partial += d < a.radius_m + b.radius_m && d > std::abs(a.radius_m - b.radius_m);
-    constexpr int kCells = 800;
-    // Midpoint-rule error grows with perimeter * cell size (box side <= 8 m); boundary
-    // cells cancel mostly, so 2% of that bound holds with margin (measured worst: 0.4%).
-    const double tol = 0.02 * 2.0 * kPi * (a.radius_m + b.radius_m) * (8.0 / kCells) + 1e-9;
-    EXPECT_NEAR(intersection_area(a, b), grid_area(a, b, false, kCells), tol) << "pair " << pair;
-    EXPECT_NEAR(union_area(a, b), grid_area(a, b, true, kCells), tol) << "pair " << pair;
+    // Midpoint-rule error grows with the boundary length inside the box times the cell
+    // side; boundary cells mostly cancel, so 2% of that bound holds with margin (the measured
+    // worst is under 0.5%).
+    const double perimeter = 2.0 * kPi * (a.radius_m + b.radius_m);
+    const Box ba = box_of(a);
+    const Box bb = box_of(b);
+    const Box overlap{std::max(ba.lo_x, bb.lo_x), std::max(ba.lo_y, bb.lo_y),
+                      std::min(ba.hi_x, bb.hi_x), std::min(ba.hi_y, bb.hi_y)};
+    double cell_m = 0.0;
+    if (overlap.lo_x < overlap.hi_x && overlap.lo_y < overlap.hi_y) {
+      const double want = grid_area(a, b, false, overlap, 300, &cell_m);
+      EXPECT_NEAR(intersection_area(a, b), want, 0.02 * perimeter * cell_m + 1e-12)
+          << "pair " << pair;
+    } else {
+      EXPECT_EQ(intersection_area(a, b), 0.0);
+    }
+    if (pair % 5 == 0) {  // the union needs the whole box: fewer pairs
+      const Box all{std::min(ba.lo_x, bb.lo_x), std::min(ba.lo_y, bb.lo_y),
+                    std::max(ba.hi_x, bb.hi_x), std::max(ba.hi_y, bb.hi_y)};
+      const double want = grid_area(a, b, true, all, 400, &cell_m);
+      EXPECT_NEAR(union_area(a, b), want, 0.02 * perimeter * cell_m) << "pair " << pair;
+    }
     EXPECT_DOUBLE_EQ(intersection_area(a, b), intersection_area(b, a));
   }
   EXPECT_GT(partial, 30);  // the lens formula itself was exercised

@@ -4,9 +4,8 @@
 
 #include <vector>
 
-#include "core/angle.h"
-
 #include "clustering/cluster_map.h"
+#include "core/angle.h"
 #include "core/rng.h"
 
 namespace sf {
@@ -111,8 +110,8 @@ TEST(ClusterMapProperties, InsideAnyMatchesLinearScan) {
   run(map, 77, 80, &added);
   Rng rng(78);
   for (int f = 0; f < 30; ++f) {  // forced clusters of varied sizes, some huge
-    map.add_cluster({{rng.uniform(-8, 8), rng.uniform(-8, 8)}, rng.uniform(0.1, f % 10 ? 1.0 : 6.0)},
-                    1);
+    map.add_cluster(
+        {{rng.uniform(-8, 8), rng.uniform(-8, 8)}, rng.uniform(0.1, f % 10 ? 1.0 : 6.0)}, 1);
   }
   map.erase_cluster(3);
   ASSERT_GT(map.clusters().size(), 20u);

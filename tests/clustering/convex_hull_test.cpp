@@ -47,8 +47,8 @@ TEST(ConvexHull, FarthestPointIsOnTheHullOverManySeeds) {
     }
     // hull_contains agrees with "adding the point leaves the hull unchanged".
     for (int q = 0; q < 20; ++q) {
-      const Vec2 p = q < 5 ? pts[rng.below(pts.size())]
-                           : Vec2{rng.uniform(-5, 5), rng.uniform(-3, 3)};
+      const Vec2 p =
+          q < 5 ? pts[rng.below(pts.size())] : Vec2{rng.uniform(-5, 5), rng.uniform(-3, 3)};
       scratch = pts;
       scratch.push_back(p);
       std::vector<Vec2> with_p;

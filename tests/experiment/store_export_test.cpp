@@ -27,9 +27,12 @@ Records parse_csv(const std::string& text) {
     const char c = text[i];
     std::string& field = records.back().back();
     if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -96,8 +99,7 @@ TEST(StoreExport, OneCsvPerTableRoundTrips) {
   ASSERT_EQ(sweeps.size(), 2u);
   const auto column = [&](const Records& records, const std::string& name) {
     const auto& header = records[0];
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
-                                    header.begin());
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   EXPECT_EQ(sweeps[1][column(sweeps, "file_text")], kSweep);
   EXPECT_EQ(sweeps[1][column(sweeps, "file_path")], "exp,odd.toml");
@@ -114,9 +116,9 @@ TEST(StoreExport, OneCsvPerTableRoundTrips) {
   EXPECT_EQ(runs[2][column(runs, "extras")], R"({"error": "failed, with \"detail\""})");
   EXPECT_EQ(runs[1][column(runs, "arena.size_m")], "5.0");
 
-  EXPECT_EQ(parse_csv(read_text(out + "/milestones.csv")).size(), 1u + 2u * 20u);
+  EXPECT_EQ(parse_csv(read_text(out + "/milestones.csv")).size(), 1u + 20u);  // not the failed run
   const Records pickups = parse_csv(read_text(out + "/pickups.csv"));
-  ASSERT_EQ(pickups.size(), 3u);
+  ASSERT_EQ(pickups.size(), 2u);  // the failed run stores no events
   EXPECT_EQ(pickups[0], (std::vector<std::string>{"run_id", "idx", "time_s"}));
   EXPECT_EQ(pickups[1], (std::vector<std::string>{"1", "0", "1.25"}));
   EXPECT_NE(read_text(out + "/deliveries.csv").find("\r\n"), std::string::npos);

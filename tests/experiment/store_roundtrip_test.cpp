@@ -1,9 +1,8 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "core/hash.h"
 #include "experiment/store.h"
@@ -84,8 +83,9 @@ TEST(StoreRoundTrip, RunRowHoldsEveryConfigKeyTyped) {
     const std::string column = sql_identifier(entry.key);
     EXPECT_EQ(query_text(db, "SELECT typeof(" + column + ") FROM runs"), sql_type_of(entry.kind))
         << entry.key;
-    if (entry.kind == FieldKind::kChoice || entry.kind == FieldKind::kInteger)
+    if (entry.kind == FieldKind::kChoice || entry.kind == FieldKind::kInteger) {
       EXPECT_EQ(query_text(db, "SELECT " + column + " FROM runs"), entry.text) << entry.key;
+    }
   }
   EXPECT_EQ(query_text(db, R"(SELECT "swarm.algorithm" FROM runs)"), "cpfa");
   EXPECT_EQ(query_int(db, R"(SELECT "resources.count" FROM runs)"), 8);
@@ -119,14 +119,17 @@ TEST(StoreRoundTrip, MilestonesPickupsAndDeliveries) {
             "2.0");
   EXPECT_EQ(query_text(db, "SELECT time_s FROM milestones WHERE kind='pickup' AND fraction=1.0"),
             "NULL");
-  EXPECT_EQ(query_text(db, "SELECT group_concat(time_s, ' ') FROM (SELECT time_s FROM pickups "
-                           "WHERE run_id = 1 ORDER BY idx)"),
+  EXPECT_EQ(query_text(db,
+                       "SELECT group_concat(time_s, ' ') FROM (SELECT time_s FROM pickups "
+                       "WHERE run_id = 1 ORDER BY idx)"),
             "1.5 2.0 7.25");
-  EXPECT_EQ(query_text(db, "SELECT group_concat(idx, ' ') FROM (SELECT idx FROM deliveries "
-                           "ORDER BY idx)"),
+  EXPECT_EQ(query_text(db,
+                       "SELECT group_concat(idx, ' ') FROM (SELECT idx FROM deliveries "
+                       "ORDER BY idx)"),
             "0 1");
-  EXPECT_EQ(query_text(db, "SELECT group_concat(time_s, ' ') FROM (SELECT time_s FROM deliveries "
-                           "ORDER BY idx)"),
+  EXPECT_EQ(query_text(db,
+                       "SELECT group_concat(time_s, ' ') FROM (SELECT time_s FROM deliveries "
+                       "ORDER BY idx)"),
             "3.0 9.5");
 }
 
@@ -144,6 +147,7 @@ TEST(StoreRoundTrip, DoneRunsAreKeptFailedRunsReplaced) {
   EXPECT_EQ(query_text(db, "SELECT status FROM runs WHERE run_index = 0"), "failed");
   EXPECT_EQ(query_text(db, "SELECT extras FROM runs WHERE run_index = 0"),
             R"({"error": "boom \"quoted\""})");
+  EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM milestones WHERE run_id = 1"), 0);
   // A retry replaces the failed attempt.
   EXPECT_TRUE(store.write_run(sweep, run0, sample_result(run0.config.run.seed)));
   EXPECT_EQ(query_text(db, "SELECT status FROM runs WHERE run_index = 0"), "done");

@@ -20,8 +20,8 @@ class ScratchDir {
     std::string name = std::string(info->test_suite_name()) + "_" + info->name();
     for (auto& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    path_ = std::filesystem::temp_directory_path() /
-            ("sf_" + name + "_" + std::to_string(::getpid()));
+    path_ =
+        std::filesystem::temp_directory_path() / ("sf_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

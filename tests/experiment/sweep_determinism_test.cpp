@@ -31,12 +31,20 @@ replicates = 3
 "resources.distribution" = ["random", "powerlaw"]
 )";
 
+SweepOptions tiny_options(const std::string& file, const std::string& db, int jobs) {
+  SweepOptions options;
+  options.file = file;
+  options.db = db;
+  options.jobs = jobs;
+  options.quiet = true;
+  return options;
+}
+
 TEST(SweepDeterminism, OneAndFourThreadsGiveIdenticalStores) {
   ScratchDir dir;
   const std::string file = dir.file("tiny.toml");
   testing_support::write_text(file, kTinySweep);
-  SweepOptions options{file, dir.file("one.sqlite"), 1};
-  options.quiet = true;
+  SweepOptions options = tiny_options(file, dir.file("one.sqlite"), 1);
   ASSERT_EQ(run_sweep_command(options), 0);
   options.db = dir.file("four.sqlite");
   options.jobs = 4;
@@ -53,8 +61,7 @@ TEST(SweepDeterminism, StoredRunsMatchDirectSimulation) {
   ScratchDir dir;
   const std::string file = dir.file("tiny.toml");
   testing_support::write_text(file, kTinySweep);
-  SweepOptions options{file, dir.file("store.sqlite"), 2};
-  options.quiet = true;
+  SweepOptions options = tiny_options(file, dir.file("store.sqlite"), 2);
   ASSERT_EQ(run_sweep_command(options), 0);
   const SweepSpec spec = load_sweep_file(file);
   for (const std::int64_t index : {0, 7, 11}) {
@@ -65,8 +72,8 @@ TEST(SweepDeterminism, StoredRunsMatchDirectSimulation) {
     EXPECT_EQ(query_int(options.db, "SELECT collected" + where), direct.collected);
     EXPECT_EQ(query_int(options.db, "SELECT picked_up" + where), direct.picked_up);
     EXPECT_EQ(query_text(options.db, "SELECT sim_time_s" + where), format_real(direct.sim_time_s));
-    EXPECT_EQ(query_int(options.db, "SELECT COUNT(*) FROM pickups WHERE run_id = " +
-                                        std::to_string(index + 1)),
+    EXPECT_EQ(query_int(options.db,
+                        "SELECT COUNT(*) FROM pickups WHERE run_id = " + std::to_string(index + 1)),
               direct.picked_up);
   }
 }

@@ -24,6 +24,13 @@ replicates = 4
 "resources.distribution" = ["random", "clustered"]
 )";
 
+/// `text` with the first `from` replaced by `to` (which must be there).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.substr(0, at) + to + text.substr(at + from.size());
+}
+
 SweepSpec spec_of(const std::string& text, const SweepOverrides& overrides = {}) {
   return parse_sweep_text(text, "matrix.toml", overrides);
 }
@@ -78,9 +85,7 @@ TEST(SweepMatrix, EveryAlgorithmOfACellAndReplicateSharesTheSeed) {
 
 TEST(SweepMatrix, SeedsDependOnSweepSeedAndAreStable) {
   const SweepSpec spec = spec_of(kSweep);
-  std::string other_text = kSweep;
-  other_text.replace(other_text.find("2025"), 4, "2026");
-  const SweepSpec other = spec_of(other_text);
+  const SweepSpec other = spec_of(replaced(kSweep, "2025", "2026"));
   EXPECT_NE(run_seed(spec, 0, 0), run_seed(other, 0, 0));
   // Pinned: run seeds are part of the reproducibility contract (stored results must be
   // re-creatable on any machine); a change here needs a deliberate version bump.
@@ -95,13 +100,10 @@ TEST(SweepMatrix, HashCoversResolvedSweepButNotComments) {
   EXPECT_EQ(sweep_hash(spec_of(std::string("# another comment\n") + kSweep)), hash);
   EXPECT_NE(sweep_hash(spec_of(kSweep, {{"arena.size_m=7"}, {}})), hash);
   EXPECT_NE(sweep_hash(spec_of(kSweep, {{}, 5})), hash);
-  std::string reordered = kSweep;
-  const std::string order = R"(["cpfa", "gpfa", "arpc"])";
-  reordered.replace(reordered.find(order), order.size(), R"(["gpfa", "cpfa", "arpc"])");
-  EXPECT_NE(sweep_hash(spec_of(reordered)), hash);
-  std::string reseeded = kSweep;
-  reseeded.replace(reseeded.find("2025"), 4, "9");
-  EXPECT_NE(sweep_hash(spec_of(reseeded)), hash);
+  EXPECT_NE(sweep_hash(spec_of(
+                replaced(kSweep, R"(["cpfa", "gpfa", "arpc"])", R"(["gpfa", "cpfa", "arpc"])"))),
+            hash);
+  EXPECT_NE(sweep_hash(spec_of(replaced(kSweep, "2025", "9"))), hash);
 }
 
 TEST(SweepMatrix, AxesJsonKeepsFileOrderAndTypes) {

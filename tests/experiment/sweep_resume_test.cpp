@@ -35,7 +35,10 @@ replicates = 4
 
 SweepOptions tiny_options(const ScratchDir& dir) {
   write_text(dir.file("tiny.toml"), kTinySweep);
-  SweepOptions options{dir.file("tiny.toml"), dir.file("store.sqlite"), 2};
+  SweepOptions options;
+  options.file = dir.file("tiny.toml");
+  options.db = dir.file("store.sqlite");
+  options.jobs = 2;
   options.quiet = true;
   return options;
 }
@@ -52,16 +55,18 @@ TEST(SweepResume, SkipsDoneRunsAndRunsTheRest) {
   ASSERT_EQ(run_sweep_command(options), 0);
   const std::string complete = dump_store(options.db, {"wall_s"});
   const std::string kept_wall =
-      query_text(options.db, "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM runs "
-                             "WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)");
+      query_text(options.db,
+                 "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM runs "
+                 "WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)");
   delete_runs(options.db, "2, 5, 7");  // as if they had been in flight when it was killed
   ASSERT_EQ(query_int(options.db, "SELECT COUNT(*) FROM runs"), 5);
 
   ASSERT_EQ(run_sweep_command(options), 0);
   EXPECT_EQ(dump_store(options.db, {"wall_s"}), complete);
   // The surviving runs were not run again: their wall times are untouched.
-  EXPECT_EQ(query_text(options.db, "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM "
-                                   "runs WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)"),
+  EXPECT_EQ(query_text(options.db,
+                       "SELECT group_concat(wall_s, ' ') FROM (SELECT wall_s FROM "
+                       "runs WHERE run_id NOT IN (2, 5, 7) ORDER BY run_id)"),
             kept_wall);
   const std::string everything = dump_store(options.db, {});
   ASSERT_EQ(run_sweep_command(options), 0);  // nothing left to do

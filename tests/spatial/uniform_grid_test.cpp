@@ -112,8 +112,8 @@ TEST(UniformGrid, RebuildClearsRemovals) {
 TEST(UniformGrid, BoundaryAndOutsidePointsAreFound) {
   const GridBounds b{{0, 0}, {4, 4}};
   // Corners, edges, exactly on cell borders, and far outside on every side.
-  const std::vector<Vec2> pts = {{0, 0}, {4, 4}, {4, 0}, {0, 4}, {2, 2}, {1, 0},
-                                 {-100, 2}, {2, 250}, {37, -8}, {-3, -3}};
+  const std::vector<Vec2> pts = {{0, 0}, {4, 4},    {4, 0},   {0, 4},   {2, 2},
+                                 {1, 0}, {-100, 2}, {2, 250}, {37, -8}, {-3, -3}};
   UniformGrid grid;
   grid.rebuild(pts, 1.0, b);
   const std::vector<bool> alive(pts.size(), true);
@@ -150,13 +150,13 @@ TEST(UniformGrid, DegenerateLayoutsStayCorrect) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Case cases[] = {
-      {0.0, {{0, 0}, {10, 10}}},         // invalid cell size: one cell
-      {-1.0, {{0, 0}, {10, 10}}},        // invalid cell size
-      {nan, {{0, 0}, {10, 10}}},         // invalid cell size
-      {1e-6, {{0, 0}, {10, 10}}},        // far too many cells: coarsened
-      {1.0, {{5, 5}, {5, 5}}},           // zero-extent bounds
-      {1.0, {{10, 10}, {0, 0}}},         // inverted bounds
-      {1.0, {{nan, 0}, {10, 10}}},       // non-finite bounds
+      {0.0, {{0, 0}, {10, 10}}},    // invalid cell size: one cell
+      {-1.0, {{0, 0}, {10, 10}}},   // invalid cell size
+      {nan, {{0, 0}, {10, 10}}},    // invalid cell size
+      {1e-6, {{0, 0}, {10, 10}}},   // far too many cells: coarsened
+      {1.0, {{5, 5}, {5, 5}}},      // zero-extent bounds
+      {1.0, {{10, 10}, {0, 0}}},    // inverted bounds
+      {1.0, {{nan, 0}, {10, 10}}},  // non-finite bounds
   };
   for (const Case& c : cases) {
     UniformGrid grid;

@@ -1,0 +1,20 @@
+#pragma once
+// `swarmforage report STORE --out DIR`: runs the Python analysis package (analysis/) on
+// Debian's /usr/bin/python3.
+#include <string>
+
+namespace sf {
+
+struct ReportOptions {
+  std::string db;
+  std::string out_dir;
+  std::string sweep;         ///< sweep name or id; empty = the only one
+  std::string t_test;        ///< "welch" (default) or "student"
+  std::string analysis_dir;  ///< folder that holds swarmforage_analysis/
+  std::string python = "/usr/bin/python3";
+};
+
+/// Exit status of the analysis: 0 written, 2 bad input (nothing written), 1 internal error.
+int run_report_command(const ReportOptions& options);
+
+}  // namespace sf
