@@ -40,7 +40,7 @@ test-tsan: deps
 test: test-unit
 
 demo: build
-	$(BUILD)/swarmforage run
+	scripts/demo.sh
 
 bench: build
 	$(BUILD)/sf_bench

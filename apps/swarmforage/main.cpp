@@ -1,5 +1,7 @@
 // swarmforage: parse the command line and call one function per subcommand.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -16,6 +18,21 @@
 
 namespace {
 
+/// Integer options: decimal digits in [min, max]. CLI11 alone saturates out-of-range
+/// values (--seed 99999999999999999999 ran with seed 2^63-1) and accepts hex.
+CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        std::int64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (!text.empty() && error == std::errc() && stop == end && value >= min && value <= max)
+          return {};
+        return fmt::format("expected an integer in [{}, {}], got '{}'", min, max, text);
+      },
+      "");
+}
+
 void add_config_source(CLI::App& command, sf::ConfigSource& source) {
   command.add_option("file", source.file, "experiment file (TOML); default: built-in paper setup")
       ->check(CLI::ExistingFile);
@@ -27,7 +44,8 @@ void add_config_source(CLI::App& command, sf::ConfigSource& source) {
 void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
   CLI::App* command = app.add_subcommand("run", "simulate one run and print its result");
   add_config_source(*command, run.source);
-  command->add_option("--seed", run.source.seed, "root seed (overrides run.seed)");
+  command->add_option("--seed", run.source.seed, "root seed (overrides run.seed)")
+      ->check(integer_in(0, INT64_MAX));
   command->add_flag("--json", run.json, "print one JSON object");
   command->add_option("--events", run.events_csv, "write every pickup and delivery to a CSV file");
   command->add_flag("--print-config", run.print_config, "print the resolved configuration and exit");
@@ -40,8 +58,10 @@ void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
   CLI::App* command = app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
   command->add_option("file", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
   command->add_option("--db", sweep.db, "result store (SQLite), created if missing")->required();
-  command->add_option("-j,--jobs", sweep.jobs, "worker threads (default: all cores)");
-  command->add_option("--replicates", sweep.replicates, "replicates per cell (overrides the file)");
+  command->add_option("-j,--jobs", sweep.jobs, "worker threads (default: all cores)")
+      ->check(integer_in(0, 1024));
+  command->add_option("--replicates", sweep.replicates, "replicates per cell (overrides the file)")
+      ->check(integer_in(1, 1'000'000));
   command->add_option("--set", sweep.sets, "override a base key, e.g. --set run.max_time_s=4000")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -82,10 +102,25 @@ void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int&
       "bench-fidelity", "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
   options.reference_csv = std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
   command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)");
-  command->add_option("--runs", options.runs, "number of seeds")->check(CLI::Range(2, 100000));
-  command->add_option("--first-seed", options.first_seed, "first seed")->check(CLI::NonNegativeNumber);
-  command->add_option("-j,--jobs", options.jobs, "threads (default: all cores)");
+  command->add_option("--runs", options.runs, "number of seeds")->check(integer_in(2, 100000));
+  command->add_option("--first-seed", options.first_seed, "first seed")
+      ->check(integer_in(0, INT64_MAX - 100000));
+  command->add_option("-j,--jobs", options.jobs, "threads (default: all cores)")
+      ->check(integer_in(0, 1024));
   command->callback([&] { status = sf::run_fidelity_bench(options); });
+}
+
+/// "swarmforage bogus ..." names the unknown command (CLI11 says "A subcommand is required").
+bool reject_unknown_command(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::string names;
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (command->check_name(argv[1])) return false;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  std::fprintf(stderr, "swarmforage: unknown command '%s' (expected one of %s; see --help)\n",
+               argv[1], names.c_str());
+  return true;
 }
 
 }  // namespace
@@ -105,6 +140,7 @@ int main(int argc, char** argv) {
   add_report_command(app, report, status);
   sf::FidelityBenchOptions fidelity;
   add_fidelity_command(app, fidelity, status);
+  if (reject_unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -38,7 +38,7 @@ namespace sf {
 
 /// When two overlapping clusters may merge (step 3b).
 enum class MergeRule {
-  /// ARPC Equation 1 for the pair: A1 + A2 - A(1∩2) < tau * alpha * (v1 + v2), exact areas.
+  /// ARPC Equation 1 for the pair: A1 + A2 - A(1 and 2) < tau * alpha * (v1 + v2), exact areas.
   kPaperEquation1,
   /// Authors' code (a62101ff): U * pi R^2 / (pi R^2 + (n1 + n2) * pi * rp^2) <= tau, with U the
   /// union area, R the merged radius, n the visit counts, rp = authors_point_radius_m.
@@ -63,7 +63,9 @@ struct ClusterMapParams {
   double growth_slack_m = -1.0;
   /// DBSCAN minimum neighbourhood size (the point itself included), >= 1.
   std::uint32_t min_pts = 2;
-  /// Merge threshold tau of Equation 1 (or of the authors' rule), > 0.
+  /// Merge threshold tau, > 0. Equation 1 compares an area (m^2) with tau * alpha * visits,
+  /// so there tau is in m; the paper sets it from the arena area (1% in §4, 0.005 x area in
+  /// §5). The authors' rule compares with their MaxClusterRadius (0.98 for a 14 m arena).
   double tau = 0.98;
   MergeRule merge_rule = MergeRule::kPaperEquation1;
   OverlapRule overlap_rule = OverlapRule::kCirclesIntersect;

@@ -18,6 +18,13 @@ inline double wrap_pi(double a) {
   return a - kPi;
 }
 
+/// wrap_pi for an angle at most one turn outside (-pi, pi], without fmod.
+inline double wrap_pi_near(double a) {
+  if (a > kPi) return a - kTwoPi;
+  if (a <= -kPi) return a + kTwoPi;
+  return a;
+}
+
 /// Wraps an angle into [0, 2 pi).
 inline double wrap_two_pi(double a) {
   a = std::fmod(a, kTwoPi);

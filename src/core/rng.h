@@ -33,6 +33,7 @@ enum class StreamPurpose : std::uint64_t {
   kNest = 3,       ///< nest-side decisions (candidate targets, tie breaks)
   kPlacement = 4,  ///< robot start placement
   kMotion = 5,     ///< destination noise etc.
+  kEvolve = 6,     ///< genetic algorithm of `swarmforage evolve` (operators, trial seeds)
 };
 
 __extension__ typedef unsigned __int128 Uint128;  // GCC/Clang extension, for Lemire's method

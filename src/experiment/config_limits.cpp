@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "controllers/arpc/arpc_settings.h"
 #include "world/resource_layout.h"
 #include "world/start_placement.h"
 
@@ -20,6 +21,7 @@ std::optional<std::string> config_problem(const SimConfig& c) {
         "keys 'swarm.robots' x 'run.max_time_s' x 'run.ticks_per_second': {:.3g} robot-ticks is "
         "more than the {:.3g} one run may take; lower one of them",
         robot_ticks, kMaxRobotTicksPerRun);
+  if (auto problem = arpc_params_problem(c.arpc)) return problem;
   if (auto problem = resource_layout_problem(c.arena, c.resources))
     return fmt::format("key 'resources.count': {}", *problem);
   if (auto problem = start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m,

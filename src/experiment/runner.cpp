@@ -5,6 +5,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace sf {
@@ -98,7 +99,15 @@ RunnerStats run_sweep_runs(const SweepSpec& spec, const std::vector<std::int64_t
   ResultQueue queue(threads);
   WorkerShared shared{spec, pending, opts, queue};
   std::vector<std::thread> workers;
-  for (int t = 0; t < threads; ++t) workers.emplace_back(worker_loop, std::ref(shared));
+  for (int t = 0; t < threads; ++t) {
+    try {
+      workers.emplace_back(worker_loop, std::ref(shared));
+    } catch (const std::system_error&) {  // out of threads: run on those already started
+      if (workers.empty()) throw;
+      for (int missing = t; missing < threads; ++missing) queue.worker_done();
+      break;
+    }
+  }
 
   std::exception_ptr failure;
   std::vector<FinishedRun> batch;

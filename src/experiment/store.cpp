@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -154,8 +155,8 @@ std::string run_extras(const RunResult& result, std::string_view error) {
 
 struct ResultStore::Impl {
   explicit Impl(const std::string& path) : db(path, SqliteDb::Mode::kReadWriteCreate) {
+    check_existing_store(db);  // before WAL: never convert someone else's database
     open_pragmas(db);
-    check_existing_store(db);
     ensure_schema(db, config_entries(SimConfig{}));
   }
   SqliteDb db;
@@ -235,7 +236,32 @@ void ResultStore::Impl::write_times(SqliteStatement& insert, std::int64_t run_id
   }
 }
 
-ResultStore::ResultStore(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+namespace {
+
+/// The store file and its SQLite side files that do not exist yet: a store that fails to
+/// open removes those it created, so a refused --db leaves the directory as it was.
+std::vector<std::string> missing_store_files(const std::string& path) {
+  std::vector<std::string> missing;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+    const std::string file = path + suffix;
+    std::error_code error;
+    if (!std::filesystem::exists(file, error) && !error) missing.push_back(file);
+  }
+  return missing;
+}
+
+}  // namespace
+
+ResultStore::ResultStore(const std::string& path) {
+  const std::vector<std::string> created_on_failure = missing_store_files(path);
+  try {
+    impl_ = std::make_unique<Impl>(path);
+  } catch (const StoreError&) {
+    std::error_code ignored;
+    for (const auto& file : created_on_failure) std::filesystem::remove(file, ignored);
+    throw;
+  }
+}
 ResultStore::~ResultStore() = default;
 
 const std::string& ResultStore::path() const { return impl_->db.path(); }

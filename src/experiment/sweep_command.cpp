@@ -2,12 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <csignal>
 #include <filesystem>
 #include <memory>
 #include <thread>
 
+#include "experiment/mpi_sweep.h"
 #include "experiment/progress.h"
 #include "experiment/runner.h"
 #include "experiment/store.h"
@@ -71,6 +76,9 @@ void check_db_target(const std::string& db) {
   if (fs::file_size(db, error) > 0 && !has_sqlite_header(db))
     throw ConfigError(fmt::format(
         "{}: not an SQLite database; refusing to write into it (choose another --db)", db));
+  if (access(db.c_str(), W_OK) != 0)
+    throw ConfigError(fmt::format("{}: the store is read-only ({}); make it writable or choose "
+                                  "another --db", db, std::strerror(errno)));
 }
 
 /// The stored sweep with the same hash, a new sweep in an empty store (or with --force-new-sweep);
@@ -104,8 +112,10 @@ std::vector<std::int64_t> pending_runs(std::int64_t total, const std::vector<std
 }
 
 PreparedSweep prepare(const SweepOptions& options) {
-  if (options.jobs < 0)
-    throw ConfigError(fmt::format("--jobs {}: expected 0 (all cores) or more", options.jobs));
+  constexpr int kMaxJobs = 1024;  // more threads than this only exhausts the process limits
+  if (options.jobs < 0 || options.jobs > kMaxJobs)
+    throw ConfigError(fmt::format("--jobs {}: expected 0 (all cores) to {} threads", options.jobs,
+                                  kMaxJobs));
   if (options.db.empty()) throw ConfigError("sweep: --db FILE is required");
   PreparedSweep p;
   p.spec = load_sweep_file(options.file, {options.sets, options.replicates});
@@ -188,7 +198,8 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
                              [](const SimConfig& config) { return simulate(config); }};
   RunnerStats stats;
   try {
-    stats = run_sweep_runs(p.spec, p.pending, runner, on_finished, on_idle);
+    stats = options.run_runs ? options.run_runs(p.spec, p.pending, runner, on_finished, on_idle)
+                             : run_sweep_runs(p.spec, p.pending, runner, on_finished, on_idle);
   } catch (const StoreError& e) {
     progress.clear();
     fmt::print(stderr, "{}\n", e.what());
@@ -201,6 +212,7 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
 }  // namespace
 
 int run_sweep_command(const SweepOptions& options) {
+  if (!options.run_runs && mpi_launched()) return run_mpi_sweep_command(options);
   PreparedSweep prepared;
   try {
     prepared = prepare(options);

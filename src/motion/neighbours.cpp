@@ -1,6 +1,7 @@
 #include "motion/neighbours.h"
 
 #include <algorithm>
+#include <numeric>
 
 namespace sf {
 
@@ -19,13 +20,31 @@ void NeighbourList::build(std::span<const Vec2> positions, const UniformGrid& gr
   build_adjacency(n);
 }
 
-void NeighbourList::build_all_pairs(std::span<const Vec2> positions, double radius_m) {
+void NeighbourList::build_sweep(std::span<const Vec2> positions, double radius_m) {
   const auto n = static_cast<std::uint32_t>(positions.size());
   const double radius_sq = radius_m * radius_m;
+  if (x_order_.size() != n) {
+    x_order_.resize(n);
+    std::iota(x_order_.begin(), x_order_.end(), 0u);
+  }
+  for (std::uint32_t a = 1; a < n; ++a) {  // insertion sort: O(n) when nearly sorted
+    const std::uint32_t id = x_order_[a];
+    const double x = positions[id].x;
+    std::uint32_t b = a;
+    for (; b > 0 && positions[x_order_[b - 1]].x > x; --b) x_order_[b] = x_order_[b - 1];
+    x_order_[b] = id;
+  }
   pairs_.clear();
-  for (std::uint32_t i = 0; i < n; ++i)
-    for (std::uint32_t j = i + 1; j < n; ++j)
-      if (distance_sq(positions[i], positions[j]) <= radius_sq) pairs_.emplace_back(i, j);
+  for (std::uint32_t a = 0; a < n; ++a) {
+    const Vec2 p = positions[x_order_[a]];
+    for (std::uint32_t b = a + 1; b < n; ++b) {
+      const Vec2 q = positions[x_order_[b]];
+      if (q.x - p.x > radius_m) break;
+      if (distance_sq(p, q) <= radius_sq)
+        pairs_.emplace_back(std::min(x_order_[a], x_order_[b]), std::max(x_order_[a], x_order_[b]));
+    }
+  }
+  std::sort(pairs_.begin(), pairs_.end());  // the documented (i, j) order
   build_adjacency(n);
 }
 

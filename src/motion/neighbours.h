@@ -18,8 +18,9 @@ class NeighbourList {
   /// Every pair (i < j) with distance <= radius_m, in ascending (i, j) order. `grid` must
   /// index `positions`. No allocation once capacities have grown.
   void build(std::span<const Vec2> positions, const UniformGrid& grid, double radius_m);
-  /// The same list by testing every pair: cheaper than re-indexing for a few dozen robots.
-  void build_all_pairs(std::span<const Vec2> positions, double radius_m);
+  /// The same list by sort-and-sweep along x (robots stay nearly sorted from tick to tick, so
+  /// the insertion sort is linear): cheaper than re-indexing a grid for a few dozen robots.
+  void build_sweep(std::span<const Vec2> positions, double radius_m);
 
   std::span<const Pair> pairs() const { return pairs_; }
   /// Neighbours of robot i (both directions), ascending.
@@ -33,6 +34,7 @@ class NeighbourList {
   std::vector<std::uint32_t> start_;
   std::vector<std::uint32_t> adjacency_;
   std::vector<std::uint32_t> cursor_;
+  std::vector<std::uint32_t> x_order_;  ///< robot ids by x, kept between builds
 };
 
 }  // namespace sf

@@ -11,7 +11,20 @@ namespace sf {
 namespace {
 
 constexpr int kProximitySensors = 24;
-constexpr int kSensorWindow = 6;  // sensors each side of the one nearest the bearing
+constexpr int kSensorWindow = 3;  // sensors each side of the one nearest the bearing
+
+/// atan2 within 0.004 rad (0.25 deg): enough to pick the sensor window, which has degrees of
+/// slack, at a fraction of libm's cost. Pure arithmetic, so deterministic.
+double approximate_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  if (ax == 0.0 && ay == 0.0) return 0.0;
+  const bool steep = ay > ax;
+  const double r = steep ? ax / ay : ay / ax;  // in [0, 1]
+  double a = r * (kPi / 4.0 + 0.273 * (1.0 - r));
+  if (steep) a = kPi / 2.0 - a;
+  if (x < 0.0) a = kPi - a;
+  return y < 0.0 ? -a : a;
+}
 
 struct SensorRing {
   std::array<Vec2, kProximitySensors> direction;  // unit vectors in the robot frame
@@ -63,7 +76,7 @@ void integrate_differential_drive(std::span<Vec2> positions, std::span<double> h
     }
     if (v != 0.0)
       positions[i] += Vec2::from_polar(v * dt_s, headings_rad[i] + 0.5 * omega * dt_s);
-    headings_rad[i] = wrap_pi(headings_rad[i] + omega * dt_s);
+    headings_rad[i] = wrap_pi_near(headings_rad[i] + omega * dt_s);
     heading_dirs[i] = Vec2::from_polar(1.0, headings_rad[i]);
   }
 }
@@ -112,14 +125,23 @@ Vec2 proximity_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2
     }
     // Work in the robot frame, where the sensor origins and directions are constants.
     const Vec2 centre{c * delta.x + s * delta.y, -s * delta.x + c * delta.y};
-    // A ray can only hit a body whose centre is at least 2R away if cos(angle to the
-    // bearing) > R / |centre| >= R / reach (angle < 72 deg): 13 sensors around the bearing
-    // cover +-82.5 deg.
+    // Each ray is a radial half-line from the robot centre (the sensor sits on the body and
+    // looks outwards), so it can hit a disc of radius R centred at distance D only within
+    // asin(R / D) of the bearing: 30 deg for touching bodies (D >= 2R). The window of 7
+    // sensors covers +-(30 + 7.5 for the nearest-sensor rounding + approximation) deg;
+    // overlapping bodies (D < 2R, transient) get the whole ring.
     const double centre_norm_sq = centre.norm_sq();
-    const double bearing_deg = rad_to_deg(centre.angle());
-    const int nearest = static_cast<int>(std::lround((bearing_deg - 7.5) / 15.0));
-    for (int offset = -kSensorWindow; offset <= kSensorWindow; ++offset) {
-      const int k = ((nearest + offset) % kProximitySensors + kProximitySensors) % kProximitySensors;
+    const bool overlapping = centre_norm_sq < 4.0 * radius_m * radius_m;
+    const int window = overlapping ? kProximitySensors / 2 : kSensorWindow;
+    const double bearing_deg = rad_to_deg(approximate_atan2(centre.y, centre.x));
+    // Index of the sensor nearest the bearing; +13.5 keeps the argument positive so the
+    // truncating cast rounds to nearest.
+    const int nearest = static_cast<int>((bearing_deg - 7.5) / 15.0 + 13.5) - 13;
+    for (int offset = -window; offset < window + (overlapping ? 0 : 1); ++offset) {
+      int k = nearest + offset;
+      if (k < 0) k += kProximitySensors;
+      if (k < 0) k += kProximitySensors;
+      if (k >= kProximitySensors) k -= kProximitySensors;
       const double t =
           ring_ray_distance(ring.direction[k], centre, centre_norm_sq, radius_m, range_m);
       if (t >= 0.0) readings[k] = std::max(readings[k], proximity_reading(t));

@@ -17,6 +17,10 @@ Vec2 clamp_to(Vec2 p, double half_m) {
 
 double chebyshev(Vec2 a, Vec2 b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
 
+Vec2 clamp_around(Vec2 p, Vec2 centre, double half_m) {
+  return centre + clamp_to(p - centre, half_m);
+}
+
 /// An axis-aligned leg lies outside the clip square if its track (the fixed coordinate) is
 /// beyond the edge, or its span along the moving coordinate misses the square.
 bool leg_outside(Vec2 a, Vec2 b, double half_m) {
@@ -27,14 +31,26 @@ bool leg_outside(Vec2 a, Vec2 b, double half_m) {
   return std::abs(fixed) > half_m || hi < -half_m || lo > half_m;
 }
 
+/// A leg whose end lies beyond the radius keeps a part of positive length inside the radius
+/// square if it starts inside it (the previous corner did) and not on its far edge.
+bool cut_leg_inside(const SquareSpiral& s, Vec2 end) {
+  const Vec2 cut = clamp_around(end, s.centre, s.max_radius_m);
+  return chebyshev(s.leg_start, s.centre) <= s.max_radius_m &&
+         distance_sq(cut, s.leg_start) > kSamePointM * kSamePointM;
+}
+
 /// Skips legs outside the clip square, starting at the current leg, and applies both finish
 /// rules. Returns false if the spiral finished.
 bool settle(SquareSpiral& s) {
   for (std::int64_t skipped = 0;; ++skipped) {
     const Vec2 end = s.leg_end();
-    if (chebyshev(end, s.centre) > s.max_radius_m) break;
-    if (!leg_outside(s.leg_start, end, s.clip_half_m)) return true;
-    if (skipped + 1 >= kLegsPerCircuit) break;
+    if (chebyshev(end, s.centre) > s.max_radius_m) {
+      if (!cut_leg_inside(s, end)) break;
+      s.final_leg = true;
+    }
+    if (!leg_outside(s.leg_start, clamp_around(end, s.centre, s.max_radius_m), s.clip_half_m))
+      return true;
+    if (s.final_leg || skipped + 1 >= kLegsPerCircuit) break;
     s.leg_start = end;
     ++s.leg;
   }
@@ -69,7 +85,8 @@ Vec2 SquareSpiral::leg_end() const {
 }
 
 Vec2 SquareSpiral::waypoint() const {
-  return clamp_to(to_leg_start ? leg_start : leg_end(), clip_half_m);
+  if (to_leg_start) return clamp_to(leg_start, clip_half_m);
+  return clamp_to(clamp_around(leg_end(), centre, max_radius_m), clip_half_m);
 }
 
 void SquareSpiral::advance() {
@@ -77,6 +94,10 @@ void SquareSpiral::advance() {
   ++waypoints_reached;
   if (to_leg_start) {
     to_leg_start = false;
+    return;
+  }
+  if (final_leg) {
+    done = true;
     return;
   }
   const Vec2 reached = waypoint();

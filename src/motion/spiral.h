@@ -11,9 +11,11 @@
 // common centre interlock: together they lay tracks one gap apart, each robot's own R gaps apart.
 //
 // Bounds (both optional, +infinity by default):
-//   max_radius_m  the spiral is finished when the next corner would lie beyond this Chebyshev
-//                 (square) distance from the centre; with radius n * gap, every point within
-//                 (n - 1/2) * gap of the centre (Chebyshev) lies within gap / 2 of the path;
+//   max_radius_m  Chebyshev (square) distance from the centre. The first leg whose end corner
+//                 would lie beyond it is driven only up to the radius square and is the last
+//                 leg: it closes the outermost ring, so with radius n * gap every point within
+//                 n * gap of the centre (Chebyshev) lies within gap / sqrt(2) of the path
+//                 (DDSA's detection radius for its gap; gap / 2 between closed rings);
 //   clip_half_m   legs are clipped to the square [-clip, clip]^2 centred on the world origin
 //                 (the forage square): a leg whose track lies outside is skipped, and the robot
 //                 drives from the clipped end of the last inside leg to the clipped start of the
@@ -43,16 +45,17 @@ struct SquareSpiral {
   std::int64_t leg = 0;        ///< leg being driven
   Vec2 leg_start;              ///< unclipped start corner of `leg`
   bool to_leg_start = false;   ///< heading first to the clipped start of `leg` (after skipped legs)
+  bool final_leg = false;      ///< `leg` is cut at the radius and is the last one
   bool done = false;
   std::int64_t waypoints_reached = 0;  ///< advance() calls that moved on (telemetry)
 
   /// Where the robot should drive now (clipped). Meaningless once finished().
   Vec2 waypoint() const;
   /// The current waypoint was reached: move on to the next one (skipping legs outside the clip
-  /// square, finishing at the radius or after a whole circuit outside).
+  /// square; finishing after the leg cut at the radius, or after a whole circuit outside).
   void advance();
   bool finished() const { return done; }
-  /// Unclipped end corner of the current leg.
+  /// Unclipped, uncut end corner of the current leg.
   Vec2 leg_end() const;
 };
 

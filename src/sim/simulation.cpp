@@ -16,6 +16,9 @@ struct AlgorithmEntry {
 
 constexpr AlgorithmEntry kRegistry[] = {
     {Algorithm::kCpfa, run_cpfa},
+    {Algorithm::kGpfa, run_gpfa},
+    {Algorithm::kDdsa, run_ddsa},
+    {Algorithm::kArpc, run_arpc},
 };
 
 }  // namespace

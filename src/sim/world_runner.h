@@ -64,6 +64,9 @@ class WorldRunner {
     world_.move_robots();
     nest_.pre_step(world_.clock);
     for (std::uint32_t i = 0; i < world_.robot_count(); ++i) step_robot(i);
+    // Optional: messages robots send from the field (ARPC authors'-code variant).
+    if constexpr (requires(Controller& c, Nest& n) { c.deliver_field_reports(n); })
+      controller_.deliver_field_reports(nest_);
     nest_.post_step(world_.clock);
   }
 

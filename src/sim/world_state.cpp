@@ -15,8 +15,8 @@ namespace {
 // is widened by this margin (more than any push) and users test exact distances.
 constexpr double kIndexMargin_m = 0.05;
 constexpr int kContactIterations = 2;
-// Up to this many robots, testing all pairs costs less than re-indexing the grid each tick
-// (bench/sim_bench.cpp: 16 robots, 120 pair tests vs ~4k instructions of grid work).
+// Up to this many robots, a sort-and-sweep along x costs less than re-indexing the grid
+// each tick (16 robots: ~0.3k instructions vs ~4k for grid rebuild + queries, callgrind).
 constexpr size_t kAllPairsMaxRobots = 32;
 }  // namespace
 
@@ -57,7 +57,7 @@ WorldState::WorldState(const SimConfig& config)
 
 void WorldState::find_neighbours() {
   if (positions.size() <= kAllPairsMaxRobots) {
-    neighbours_.build_all_pairs(positions, neighbour_radius_m_);
+    neighbours_.build_sweep(positions, neighbour_radius_m_);
     return;
   }
   robot_grid_.rebuild(positions, robot_cell_m_, robot_bounds_);

@@ -66,6 +66,7 @@ void write_frame_png(const std::string& path, const FrameInput& frame, int size_
 
 void write_frame_svg(const std::string& path, const FrameInput& frame, int size_px) {
   Surface surface(cairo_svg_surface_create(path.c_str(), size_px, size_px));
+  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);  // same size as the PNG
   render_into(surface.get(), frame, size_px, path);
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), path);

@@ -68,6 +68,57 @@ TEST(Physics, NeighbourListMatchesBruteForce) {
   EXPECT_EQ(degree_sum, 2 * expected);
 }
 
+TEST(Physics, SweepNeighboursEqualGridNeighbours) {
+  Rng rng(12);
+  std::vector<Vec2> p;
+  for (int i = 0; i < 30; ++i) p.push_back({rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  const NeighbourList grid_list = index_of(p);
+  NeighbourList sweep;
+  for (int round = 0; round < 3; ++round) {  // the x order persists between builds
+    sweep.build_sweep(p, 0.32);
+    ASSERT_EQ(sweep.pairs().size(), grid_list.pairs().size());
+    for (size_t k = 0; k < sweep.pairs().size(); ++k) EXPECT_EQ(sweep.pairs()[k], grid_list.pairs()[k]);
+  }
+}
+
+/// Reference: all 24 rays against every other robot, no windowing.
+Vec2 brute_force_proximity(size_t robot, const std::vector<Vec2>& p, double heading) {
+  double readings[24] = {};
+  for (size_t j = 0; j < p.size(); ++j) {
+    if (j == robot) continue;
+    for (int k = 0; k < 24; ++k) {
+      const double a = heading + deg_to_rad(7.5 + 15.0 * k);
+      const Vec2 u = Vec2::from_polar(1.0, a);
+      // March along the ray in 10 um steps: slow but obviously right.
+      for (double t = 0.0; t <= 0.1; t += 1e-5)
+        if (distance(p[robot] + u * (kR + t), p[j]) <= kR) {
+          readings[k] = std::max(readings[k], proximity_reading(t));
+          break;
+        }
+    }
+  }
+  Vec2 sum;
+  for (int k = 0; k < 24; ++k) sum += Vec2::from_polar(readings[k], deg_to_rad(7.5 + 15.0 * k));
+  return sum / 24.0;
+}
+
+TEST(Physics, WindowedProximityEqualsAllRays) {
+  Rng rng(13);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Vec2> p = {{0, 0}};
+    for (int n = 0; n < 3; ++n) {
+      const double d = rng.uniform(1.6 * kR, 2 * kR + 0.1);  // some overlapping bodies too
+      p.push_back(Vec2::from_polar(d, rng.uniform(-kPi, kPi)));
+    }
+    const double heading = rng.uniform(-kPi, kPi);
+    const auto near = index_of(p);
+    const Vec2 fast = proximity_vector(0, p, Vec2::from_polar(1.0, heading), near, kR, 0.1);
+    const Vec2 slow = brute_force_proximity(0, p, heading);  // robot frame, like `fast`
+    EXPECT_NEAR(fast.x, slow.x, 2e-3) << trial;
+    EXPECT_NEAR(fast.y, slow.y, 2e-3) << trial;
+  }
+}
+
 TEST(Physics, ProximityReadingMatchesFootBotModel) {
   EXPECT_DOUBLE_EQ(proximity_reading(0.005), 1.0);
   EXPECT_NEAR(proximity_reading(0.1), 0.0100527 / 0.100163, 1e-12);

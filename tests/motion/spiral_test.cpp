@@ -50,6 +50,10 @@ double worst_gap(const std::vector<Path>& paths, Vec2 centre, double half_m, int
   return worst;
 }
 
+/// Coverage criterion, in gaps: every point of the covered square lies within gap / sqrt(2) of the
+/// path (the detection radius r of DDSA's gap = r sqrt(2)).
+constexpr double kCovered = 0.70710678118654752 + 1e-9;
+
 double chebyshev(Vec2 a, Vec2 b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
 
 TEST(Spiral, PlainLegsAreOneOneTwoTwoThreeThree) {
@@ -76,9 +80,11 @@ TEST(Spiral, CornersOfThePlainSpiral) {
   const double g = 0.5;
   const Vec2 c{1.0, -2.0};
   const Path path = follow(make_square_spiral(c, g, 3 * g), c);
-  // Radius 3 gaps: the last corner is (-3, -3); the next, (-3, 4), lies beyond.
+  // Radius 3 gaps: after the corner (-3, -3) the next, (-3, 4), lies beyond; that leg is cut at
+  // the radius, at (-3, 3), and closes the ring.
   const std::vector<Vec2> expected_gaps = {{0, 1},  {1, 1},   {1, -1}, {-1, -1}, {-1, 2}, {2, 2},
-                                           {2, -2}, {-2, -2}, {-2, 3}, {3, 3},   {3, -3}, {-3, -3}};
+                                           {2, -2}, {-2, -2}, {-2, 3}, {3, 3},   {3, -3}, {-3, -3},
+                                           {-3, 3}};
   ASSERT_EQ(path.size(), 1 + expected_gaps.size());
   for (size_t k = 0; k < expected_gaps.size(); ++k) {
     EXPECT_NEAR(path[k + 1].x, c.x + g * expected_gaps[k].x, 1e-12) << k;
@@ -96,18 +102,19 @@ TEST(Spiral, StaysWithinItsRadiusAndStopsBeforeTheNextCornerBeyondIt) {
   }
 }
 
-TEST(Spiral, CoversItsSquareWithinHalfAGap) {
-  // With radius n * gap every point within (n - 1/2) gap (Chebyshev) is within gap / 2 of the
-  // path, and the bound is tight (the worst point is at gap / 2).
-  for (int n : {1, 2, 3, 6}) {
+TEST(Spiral, CoversItsRadiusSquareWithinGapOverRootTwo) {
+  // Between closed rings the worst point is gap / 2 away; beside the corners of the outermost
+  // ring, up to 5/8 gap.
+  for (double radius_gaps : {1.0, 2.0, 3.0, 6.0, 2.5, 4.7}) {
     const double g = 0.18;
     const Vec2 c{-1.0, 2.0};
-    const Path path = follow(make_square_spiral(c, g, n * g + 1e-9), c);
-    const double worst = worst_gap({path}, c, (n - 0.5) * g);
-    EXPECT_LE(worst, g / 2 + 1e-9) << n;
-    EXPECT_GE(worst, 0.45 * g) << n;
-    // Beyond that square coverage fails: the strip outside the last N leg is a gap wide.
-    EXPECT_GT(worst_gap({path}, c, n * g), 0.9 * g) << n;
+    const double radius = radius_gaps * g;
+    const Path path = follow(make_square_spiral(c, g, radius + 1e-9), c);
+    const double worst = worst_gap({path}, c, radius);
+    EXPECT_LE(worst, kCovered * g) << radius_gaps;
+    EXPECT_GE(worst, 0.5 * g) << radius_gaps;
+    // Beyond the radius coverage fails.
+    EXPECT_GT(worst_gap({path}, c, radius + g), 0.9 * g) << radius_gaps;
   }
 }
 
@@ -140,7 +147,7 @@ TEST(Spiral, DdsaSpiralsInterlockWithoutOverlap) {
             EXPECT_LE(hi - lo, 1e-9) << robots << " robots " << a << "/" << b;
           }
     // Together they cover the plane around the nest within half a gap.
-    EXPECT_LE(worst_gap(paths, {0, 0}, 12 * g, 121), g / 2 + 1e-9) << robots;
+    EXPECT_LE(worst_gap(paths, {0, 0}, 12 * g, 121), kCovered * g) << robots;
     // Each alone does not (its own tracks are `robots` gaps apart).
     EXPECT_GT(worst_gap({paths[0]}, {0, 0}, 12 * g, 61), g) << robots;
   }
@@ -162,7 +169,7 @@ TEST(Spiral, ClippedDdsaSpiralsStayInsideAndStillCoverTheSquare) {
   }
   // The outermost inside track is within a gap of the edge: within half a gap of the paths lies
   // every point of the square shrunk by half a gap.
-  EXPECT_LE(worst_gap(paths, {0, 0}, half - g / 2, 121), g / 2 + 1e-9);
+  EXPECT_LE(worst_gap(paths, {0, 0}, half - g / 2, 121), kCovered * g);
 }
 
 TEST(Spiral, ClippedPlainSpiralAtACornerOfTheArena) {
@@ -173,14 +180,13 @@ TEST(Spiral, ClippedPlainSpiralAtACornerOfTheArena) {
   for (const Vec2& p : path) EXPECT_LE(chebyshev(p, {0, 0}), half + 1e-12);
   // Coverage of the part of the spiral's square inside the arena (sampled on a grid).
   double worst = 0.0;
-  const double covered = 4.5 * g;  // (n - 1/2) gaps for n = 5
   for (int ix = 0; ix <= 60; ++ix)
     for (int iy = 0; iy <= 60; ++iy) {
-      const Vec2 p = c + Vec2{covered * (-1.0 + ix / 30.0), covered * (-1.0 + iy / 30.0)};
+      const Vec2 p = c + Vec2{radius * (-1.0 + ix / 30.0), radius * (-1.0 + iy / 30.0)};
       if (std::abs(p.x) > half - g / 2 || std::abs(p.y) > half - g / 2) continue;
       worst = std::max(worst, path_distance(p, {path}));
     }
-  EXPECT_LE(worst, g / 2 + 1e-9);
+  EXPECT_LE(worst, kCovered * g);
 }
 
 TEST(Spiral, CopiesResumeWhereTheyLeft) {

@@ -132,8 +132,11 @@ TEST(FrameRenderer, WritesValidPngAndSvg) {
   EXPECT_EQ(big_endian_u32(png, 16), 321u);
   EXPECT_EQ(big_endian_u32(png, 20), 321u);
   const std::string svg = read_file(dir / "f.svg");
-  EXPECT_NE(svg.find("<svg"), std::string::npos);
-  EXPECT_NE(svg.find("width=\"321\""), std::string::npos);
+  const std::size_t root = svg.find("<svg");
+  ASSERT_NE(root, std::string::npos);
+  const std::string root_tag = svg.substr(root, svg.find('>', root) - root);
+  EXPECT_NE(root_tag.find("width=\"321px\""), std::string::npos) << root_tag;
+  EXPECT_NE(root_tag.find("height=\"321px\""), std::string::npos) << root_tag;
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_THROW(write_frame_png((dir / "missing" / "f.png").string(), input, 64),
                std::runtime_error);

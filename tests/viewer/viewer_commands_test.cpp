@@ -2,6 +2,7 @@
 // (replay_command.h, frames_command.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 

@@ -34,10 +34,14 @@ inline constexpr std::array<std::string_view, 3> kArpcOverlapRuleNames = {
 enum class ArpcAbsorbReach { kAuto, kRadius, kRadiusPlusSlack };
 inline constexpr std::array<std::string_view, 3> kArpcAbsorbReachNames = {"auto", "radius",
                                                                           "radius-plus-slack"};
-/// What a robot does at the nest when the map has no cluster yet / no candidate is free.
-enum class ArpcFallback { kAuto, kUninformed, kRepulsion, kDeleteWorst };
-inline constexpr std::array<std::string_view, 4> kArpcFallbackNames = {"auto", "uninformed",
-                                                                       "repulsion", "delete-worst"};
+/// Departure when the map has no cluster yet.
+enum class ArpcEmptyMap { kAuto, kUninformed, kRepulsion };
+inline constexpr std::array<std::string_view, 3> kArpcEmptyMapNames = {"auto", "uninformed",
+                                                                       "repulsion"};
+/// Departure when none of the candidates is outside every cluster.
+enum class ArpcNoFreeCandidate { kAuto, kUninformed, kDeleteWorst };
+inline constexpr std::array<std::string_view, 3> kArpcNoFreeCandidateNames = {
+    "auto", "uninformed", "delete-worst"};
 enum class ArpcSpiralShape { kAuto, kSquare, kArchimedean };
 inline constexpr std::array<std::string_view, 3> kArpcSpiralShapeNames = {"auto", "square",
                                                                           "archimedean"};
@@ -75,8 +79,8 @@ struct ArpcParams {
   ArpcOverlapRule overlap_rule = ArpcOverlapRule::kAuto;    ///< intersect / centre-inside-slack
   ArpcAbsorbReach absorb_reach = ArpcAbsorbReach::kAuto;    ///< radius / radius-plus-slack
   double repulsion_ramp_s = -1.0;                    ///< 0 (always) / 120 s
-  ArpcFallback empty_map = ArpcFallback::kAuto;      ///< uninformed / repulsion
-  ArpcFallback no_free_candidate = ArpcFallback::kAuto;  ///< uninformed / delete-worst
+  ArpcEmptyMap empty_map = ArpcEmptyMap::kAuto;      ///< uninformed / repulsion
+  ArpcNoFreeCandidate no_free_candidate = ArpcNoFreeCandidate::kAuto;  ///< uninformed / delete-worst
   ArpcSwitch forced_clusters = ArpcSwitch::kAuto;    ///< off / on
   double mission_timeout_s = -1.0;                   ///< 0 (none) / 600 s
   ArpcSwitch stale_mission_cluster = ArpcSwitch::kAuto;  ///< off / on
@@ -133,9 +137,9 @@ inline void ArpcParams::visit_fields(FieldVisitor& v) {
              "step 1 absorbs within radius (paper) or radius + slack (authors-code)");
   v.real("repulsion_ramp_s", repulsion_ramp_s, {-1.0, 1.0e7}, "s",
          "repulsion target chosen with prob. min(1, t/ramp); 0 = always; -1 = variant (0 / 120)");
-  visit_enum(v, "empty_map", empty_map, kArpcFallbackNames,
+  visit_enum(v, "empty_map", empty_map, kArpcEmptyMapNames,
              "map without clusters: uninformed departure (paper) or repulsion (authors-code)");
-  visit_enum(v, "no_free_candidate", no_free_candidate, kArpcFallbackNames,
+  visit_enum(v, "no_free_candidate", no_free_candidate, kArpcNoFreeCandidateNames,
              "no free candidate: uninformed (paper) or delete-worst cluster and retry "
              "(authors-code)");
   visit_enum(v, "forced_clusters", forced_clusters, kArpcSwitchNames,

@@ -1,14 +1,35 @@
 #pragma once
-// GPFA (grid-based CPFA) parameters. Owned by the GPFA controller; see docs/fidelity.md.
+// GPFA (grid-based CPFA) parameters. Owned by the GPFA controller; every choice the sources leave
+// open is one of these, with its reason in docs/fidelity.md "GPFA".
+#include <cstdint>
+
 #include "core/fields.h"
 
 namespace sf {
 
 struct GpfaParams {
-  double cell_size_m = 1.0;  ///< side of a visit-grid cell
+  double cell_size_m = 1.0;           ///< side of a visit-grid cell (14 x 14 cells on the paper arena)
+  double spiral_gap_m = 0.16;         ///< spacing of spiral tracks: 3 whole rings fit a 1 m cell
+  double spiral_radius_cells = 0.49;  ///< spiral extent (Chebyshev radius) in cells; inside the cell
+  double report_period_s = 5.0;       ///< a trajectory point is recorded this often while searching
+  std::int64_t max_reported_points = 100;  ///< points a robot keeps per trip (newest kept last)
+  bool scan_while_travelling = false;      ///< look for resources on the way to the target cell
+  bool random_walk_after_spiral = false;   ///< after an empty spiral: CPFA random walk, not home
 
   void visit_fields(FieldVisitor& v) {
     v.real("cell_size_m", cell_size_m, {0.05, 1000.0, true}, "m", "side of a visit-grid cell");
+    v.real("spiral_gap_m", spiral_gap_m, {0.01, 100.0, true}, "m",
+           "spacing between adjacent tracks of the search spiral");
+    v.real("spiral_radius_cells", spiral_radius_cells, {0.0, 100.0, true}, "cells",
+           "Chebyshev radius of the search spiral around the cell centre (0.5 = the cell edge)");
+    v.real("report_period_s", report_period_s, {0.0625, 3600.0}, "s",
+           "period of the trajectory points recorded while searching and reported at the nest");
+    v.integer("max_reported_points", max_reported_points, {2, 1'000'000},
+              "trajectory points kept per trip (when full, the last one is overwritten)");
+    v.boolean("scan_while_travelling", scan_while_travelling,
+              "pick up resources on the way to the target cell (else only while searching)");
+    v.boolean("random_walk_after_spiral", random_walk_after_spiral,
+              "after a spiral without a find, search by CPFA random walk instead of returning");
   }
 };
 

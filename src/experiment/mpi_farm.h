@@ -1,0 +1,79 @@
+#pragma once
+// A task farm over MPI ranks. Rank 0 (MpiFarm) hands task ids to the worker ranks one at a
+// time per worker thread, so long and short tasks balance dynamically, and receives every
+// result: it is the only process that writes files. Worker ranks (run_mpi_worker) run the
+// tasks on a TaskPool of their own threads.
+//
+// Liveness: every worker sends a heartbeat at least every heartbeat period; a worker silent
+// for longer than the timeout (SWARMFORAGE_MPI_TIMEOUT_S, default 60 s) makes rank 0 throw
+// MpiWorkerLost. All waiting is polling (MPI_Iprobe + short sleeps): an idle rank uses no CPU,
+// which matters when ranks share cores.
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiment/mpi_env.h"
+#include "experiment/mpi_tasks.h"
+
+namespace sf {
+
+/// A worker stopped answering (died, hung or lost its node).
+class MpiWorkerLost : public MpiError {
+ public:
+  using MpiError::MpiError;
+};
+
+struct FarmTiming {
+  std::chrono::milliseconds timeout{60'000};  ///< silence after which a worker counts as lost
+  std::chrono::milliseconds heartbeat{1'000};
+};
+
+/// Timeout from SWARMFORAGE_MPI_TIMEOUT_S (seconds, > 0), heartbeat = min(1 s, timeout / 5).
+/// Throws MpiError naming the variable if it is not a positive number.
+FarmTiming farm_timing_from_env();
+
+/// Rank 0's side. Construction waits for every worker's hello.
+class MpiFarm final : public TaskRunner {
+ public:
+  MpiFarm(const MpiSession& session, FarmTiming timing);
+  RoundStats run_round(const std::string& payload, const std::vector<std::int64_t>& tasks,
+                       const RoundCallbacks& callbacks) override;
+  int slots() const override;
+  std::string describe() const override;
+  /// Tells every worker to exit and waits for their goodbyes (MPI_Finalize may follow).
+  void shutdown();
+  /// True if no task has been handed out without its result or round end being settled:
+  /// the job can end with shutdown(); otherwise end it with MpiSession::abort.
+  bool settled() const { return settled_; }
+
+ private:
+  struct Worker {
+    int rank = 0;
+    int threads = 1;
+    std::string host;
+    int in_flight = 0;
+    bool closed = false;  ///< acknowledged the end of the round / the quit
+    std::chrono::steady_clock::time_point last_heard;
+  };
+  struct Message;
+
+  bool poll(Message& message);
+  void handle_housekeeping(const Message& message);
+  void check_alive() const;
+  void send_task(Worker& worker, std::int64_t task);
+  void end_round();
+  void wait_until_closed(int closing_tag);
+
+  const MpiSession& session_;
+  FarmTiming timing_;
+  std::vector<Worker> workers_;
+  std::int64_t round_ = 0;
+  bool settled_ = true;
+};
+
+/// A worker rank's whole life: hello, rounds, goodbye. Returns the exit status (0).
+int run_mpi_worker(const MpiSession& session, const RoundFactory& factory, int threads,
+                   FarmTiming timing);
+
+}  // namespace sf

@@ -1,0 +1,168 @@
+#include "experiment/mpi_sweep.h"
+
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "experiment/mpi_codec.h"
+#include "experiment/mpi_farm.h"
+#include "sim/simulation.h"
+
+namespace sf {
+
+namespace {
+
+/// What a worker needs to rebuild the sweep exactly as rank 0 loaded it.
+struct SweepJob {
+  std::string file_path;
+  std::string file_text;
+  std::vector<std::string> sets;
+  std::optional<std::int64_t> replicates;
+  std::string sweep_hash;
+};
+
+std::string encode_job(const SweepJob& job) {
+  ByteWriter out;
+  out.str(job.file_path);
+  out.str(job.file_text);
+  write_strings(out, job.sets);
+  out.u8(job.replicates ? 1 : 0);
+  out.zigzag(job.replicates.value_or(0));
+  out.str(job.sweep_hash);
+  return to_message(out);
+}
+
+SweepJob decode_job(std::string_view bytes) {
+  return read_message(bytes, "sweep job", [](ByteReader& in) {
+    SweepJob job;
+    job.file_path = in.str();
+    job.file_text = in.str();
+    job.sets = read_strings(in);
+    const bool have_replicates = in.u8() != 0;
+    const std::int64_t replicates = in.zigzag();
+    if (have_replicates) job.replicates = replicates;
+    job.sweep_hash = in.str();
+    return job;
+  });
+}
+
+/// Worker side: parse the sweep once per round; a task is one run of the matrix.
+TaskFn sweep_task_fn(const std::string& payload) {
+  const SweepJob job = decode_job(payload);
+  auto spec = std::make_shared<const SweepSpec>(
+      parse_sweep_text(job.file_text, job.file_path, {job.sets, job.replicates}));
+  if (sweep_hash(*spec) != job.sweep_hash)
+    throw MpiError(fmt::format("{}: this rank resolves the sweep to hash {}, rank 0 to {} "
+                               "(different swarmforage builds?)",
+                               job.file_path, sweep_hash(*spec), job.sweep_hash));
+  return [spec](std::int64_t run_index) {
+    const SweepRun run = sweep_run(*spec, run_index);
+    const auto start = std::chrono::steady_clock::now();
+    RunResult result;
+    std::string error;
+    try {
+      result = simulate(run.config);
+    } catch (const std::exception& e) {
+      result = RunResult{};
+      error = *e.what() ? e.what() : "simulation failed";
+    }
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+    result.wall_s = wall.count();
+    return encode_run(result, error);
+  };
+}
+
+/// Rank 0 side: run_sweep_runs' contract on the farm.
+class FarmSweepRunner {
+ public:
+  FarmSweepRunner(MpiFarm& farm, const SweepOptions& options) : farm_(farm), options_(options) {}
+
+  RunnerStats operator()(const SweepSpec& spec, const std::vector<std::int64_t>& pending,
+                         const RunnerOptions& runner,
+                         const std::function<void(FinishedRun&&)>& on_finished,
+                         const std::function<void()>& on_idle) {
+    name_ = spec.name;
+    if (!options_.quiet)
+      fmt::print(stderr, "{}: MPI: {}; rank 0 writes {}\n", spec.name, farm_.describe(),
+                 options_.db);
+    const SweepJob job{spec.file_path, spec.file_text, options_.sets, options_.replicates,
+                       sweep_hash(spec)};
+    RoundCallbacks callbacks;
+    callbacks.stop = runner.stop;
+    callbacks.idle_period = runner.idle_period;
+    callbacks.on_idle = on_idle;
+    callbacks.on_output = [&](TaskOutput&& output) {
+      FinishedRun finished;
+      finished.run = sweep_run(spec, output.task);
+      if (output.error.empty()) {
+        EncodedRun decoded = decode_run(output.bytes);
+        finished.result = std::move(decoded.result);
+        finished.error = std::move(decoded.error);
+      } else {
+        finished.error = output.error;
+      }
+      on_finished(std::move(finished));
+      ++stored_;
+    };
+    const RoundStats stats = farm_.run_round(encode_job(job), pending, callbacks);
+    return {stats.finished, stats.stopped};
+  }
+
+  const std::string& name() const { return name_; }
+  std::int64_t stored() const { return stored_; }
+
+ private:
+  MpiFarm& farm_;
+  const SweepOptions& options_;
+  std::string name_ = "sweep";
+  std::int64_t stored_ = 0;
+};
+
+int threads_per_rank(const SweepOptions& options, const MpiSession& session) {
+  return options.jobs > 0 ? options.jobs : default_threads_per_rank(session);
+}
+
+int run_rank0(MpiSession& session, const SweepOptions& options, FarmTiming timing) {
+  MpiFarm farm(session, timing);
+  FarmSweepRunner runner(farm, options);
+  SweepOptions master = options;
+  master.jobs = std::max(farm.slots(), 1);
+  master.run_runs = std::ref(runner);
+  int status = 0;
+  try {
+    status = run_sweep_command(master);
+  } catch (const MpiError& e) {
+    fmt::print(stderr,
+               "{}: {}\n{}: stopped; {} run(s) stored in this session are kept in {}: run the "
+               "same command to resume\n",
+               runner.name(), e.what(), runner.name(), runner.stored(), options.db);
+    status = 1;
+  }
+  if (!farm.settled()) session.abort(status);  // runs in flight on lost or busy workers
+  farm.shutdown();
+  return status;
+}
+
+}  // namespace
+
+int run_mpi_sweep_command(const SweepOptions& options) {
+  std::optional<MpiSession> session;
+  FarmTiming timing;
+  try {
+    timing = farm_timing_from_env();
+    session.emplace(detect_mpi_launch());
+  } catch (const MpiError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  }
+  if (session->size() == 1) {  // e.g. mpirun -np 1: the threaded sweep
+    SweepOptions local = options;
+    local.run_runs = run_sweep_runs;
+    return run_sweep_command(local);
+  }
+  if (session->rank() != 0)
+    return run_mpi_worker(*session, sweep_task_fn, threads_per_rank(options, *session), timing);
+  return run_rank0(*session, options, timing);
+}
+
+}  // namespace sf

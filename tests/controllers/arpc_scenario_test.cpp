@@ -1,0 +1,91 @@
+// Whole ARPC runs on tiny configurations: both variants collect every resource, results are a
+// pure function of the seed, and the telemetry shows the mechanism at work.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "experiment/result_json.h"
+#include "sim/simulation.h"
+
+namespace sf {
+namespace {
+
+SimConfig small_arena(ArpcVariant variant, std::int64_t seed = 1) {
+  SimConfig c;
+  c.swarm.algorithm = Algorithm::kArpc;
+  c.swarm.robots = 6;
+  c.swarm.placement = Placement::kNest;
+  c.arena.size_m = 5.0;
+  c.resources.count = 12;
+  c.run.max_time_s = 6000.0;
+  c.run.seed = seed;
+  c.arpc.variant = variant;
+  return c;
+}
+
+std::map<std::string, double> extras_of(const RunResult& r) {
+  return {r.extras.begin(), r.extras.end()};
+}
+
+class ArpcScenario : public ::testing::TestWithParam<ArpcVariant> {};
+
+TEST_P(ArpcScenario, CollectsEveryResourceOfASmallArena) {
+  for (std::int64_t seed = 1; seed <= 3; ++seed) {
+    const RunResult r = simulate(small_arena(GetParam(), seed));
+    EXPECT_EQ(r.collected, 12) << "seed " << seed;
+    ASSERT_TRUE(r.completion_s.has_value());
+    const auto x = extras_of(r);
+    EXPECT_GT(x.at("arpc_points_reported"), 0.0);
+    EXPECT_GT(x.at("arpc_map_updates"), 0.0);
+    EXPECT_GT(x.at("arpc_max_clusters"), 0.0);
+    EXPECT_GT(x.at("arpc_repulsion_trips"), 0.0) << "seed " << seed;
+    EXPECT_LE(x.at("arpc_repulsion_found"), x.at("arpc_repulsion_resolved"));
+    EXPECT_LE(x.at("arpc_repulsion_resolved"), x.at("arpc_repulsion_trips"));
+  }
+}
+
+TEST_P(ArpcScenario, SameSeedGivesIdenticalResultsDifferentSeedsDiffer) {
+  SimConfig c = small_arena(GetParam());
+  const std::string a = run_result_json(c, simulate(c));
+  EXPECT_EQ(run_result_json(c, simulate(c)), a);
+  c.run.seed = 2;
+  EXPECT_NE(run_result_json(c, simulate(c)), a);
+}
+
+TEST_P(ArpcScenario, SnapshotsCarryTheMapAndTheRecordedPoints) {
+  SimConfig c = small_arena(GetParam());
+  c.run.max_time_s = 400.0;
+  std::size_t max_clusters = 0, max_points = 0, samples = 0;
+  RunHooks hooks;
+  hooks.sample_every_ticks = 80;
+  hooks.on_sample = [&](const Snapshot& s) {
+    ++samples;
+    max_clusters = std::max(max_clusters, s.clusters.size());
+    max_points = std::max(max_points, s.repulsive_points.size());
+    for (const auto& p : s.repulsive_points) EXPECT_LT(p.robot, 6);
+    for (const auto& robot : s.robots) EXPECT_LT(robot.state, 6);
+  };
+  simulate(c, &hooks);
+  EXPECT_GT(samples, 10u);
+  EXPECT_GT(max_clusters, 0u);
+  EXPECT_GT(max_points, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, ArpcScenario,
+                         ::testing::Values(ArpcVariant::kPaper, ArpcVariant::kAuthorsCode),
+                         [](const auto& info) {
+                           return info.param == ArpcVariant::kPaper ? std::string("Paper")
+                                                                    : std::string("AuthorsCode");
+                         });
+
+TEST(ArpcScenario, VariantsDiffer) {
+  const RunResult paper = simulate(small_arena(ArpcVariant::kPaper));
+  const RunResult authors = simulate(small_arena(ArpcVariant::kAuthorsCode));
+  EXPECT_NE(paper.pickup_times_s(), authors.pickup_times_s());
+  EXPECT_GT(extras_of(authors).at("arpc_forced_clusters"), 0.0);
+  EXPECT_EQ(extras_of(paper).at("arpc_forced_clusters"), 0.0);
+}
+
+}  // namespace
+}  // namespace sf
