@@ -61,6 +61,8 @@ def experiment_sections(data, done, design, out_dir, welch):
 
 def build_report(store_path, out_dir, selector=None, welch=True):
     """Writes report.html, report.md, every figure (PNG + SVG) and table (CSV) into out_dir."""
+    if os.path.exists(out_dir) and not os.path.isdir(out_dir):  # before reading the store
+        raise ReportError(f"{out_dir}: exists and is not a directory")
     data = load(store_path, selector)
     done, design = prepare(data)
     _prepare_out_dir(out_dir)

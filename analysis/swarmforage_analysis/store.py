@@ -53,12 +53,24 @@ def open_store(path):
     with open(path, "rb") as handle:
         if handle.read(len(SQLITE_MAGIC)) != SQLITE_MAGIC:
             raise ReportError(f"{path}: not an SQLite database")
-    uri = "file:" + urllib.parse.quote(os.path.abspath(path)) + "?mode=ro"
+    # Read-write but query-only when the file allows: closing the last connection then removes
+    # the -wal/-shm files, as it does for a writer (a read-only connection leaves them behind).
+    writable = os.access(path, os.W_OK)
+    uri = "file:" + urllib.parse.quote(os.path.abspath(path)) + ("?mode=rw" if writable else "?mode=ro")
+    # SQLite may create -wal/-shm files while reading a WAL store; a bad file keeps none.
+    new_side_files = [path + suffix for suffix in ("-wal", "-shm") if not os.path.exists(path + suffix)]
+    connection = None
     try:
         connection = sqlite3.connect(uri, uri=True)
+        connection.execute("PRAGMA query_only = 1")
         tables = {row[0] for row in connection.execute(
             "SELECT name FROM sqlite_master WHERE type='table'")}
     except sqlite3.Error as error:
+        if connection is not None:
+            connection.close()
+        for side_file in new_side_files:
+            if os.path.exists(side_file):
+                os.remove(side_file)
         raise ReportError(f"{path}: cannot read the store: {error}") from None
     for table in ("runs", "sweeps"):
         if table not in tables:

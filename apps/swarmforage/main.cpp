@@ -5,16 +5,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <iostream>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "experiment/config.h"
+#include "experiment/evolve_command.h"
 #include "experiment/export_command.h"
 #include "experiment/fidelity_bench.h"
 #include "experiment/report_command.h"
 #include "experiment/run_command.h"
 #include "experiment/sweep_command.h"
+#include "viewer/frames_command.h"
 
 namespace {
 
@@ -51,7 +54,29 @@ void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
   command->add_flag("--print-config", run.print_config, "print the resolved configuration and exit");
   command->add_flag("-q,--quiet", run.quiet, "print nothing on success");
   command->add_flag("-v,--verbose", run.verbose, "also print algorithm telemetry");
+  command->add_option("--replay", run.replay_html,
+                      "write a self-contained HTML replay of the run to this file");
+  command->add_option("--replay-every-ticks", run.replay_every_ticks,
+                      "replay sampling interval in ticks (default 8 = 0.5 s at 16 tps)")
+      ->check(integer_in(1, 1'000'000));
   command->callback([&] { status = sf::run_command(run); });
+}
+
+void add_frames_command(CLI::App& app, sf::ConfigSource& source, sf::FramesOptions& frames,
+                        int& status) {
+  CLI::App* command =
+      app.add_subcommand("frames", "render the arena at given times to PNG and SVG (cairo)");
+  add_config_source(*command, source);
+  command->add_option("--seed", source.seed, "root seed (overrides run.seed)")
+      ->check(integer_in(0, INT64_MAX));
+  command->add_option("--at", frames.at, "times, e.g. 0.25m,1.25m,2m,30s (units s, m/min, h)")
+      ->required();
+  command->add_option("--out", frames.out_dir, "output directory (created if missing)")->required();
+  command->add_option("--width", frames.width_px, "image side in pixels (64..8192, default 800)");
+  command->add_option("--hide", frames.hide, "layers to leave out, e.g. trails,heatmap");
+  command->callback([&] {
+    status = sf::frames_command(sf::resolve_config(source), frames, std::cout, std::cerr);
+  });
 }
 
 void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
@@ -70,6 +95,29 @@ void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
   command->add_flag("-q,--quiet", sweep.quiet, "no progress output");
   command->callback([&] { status = sf::run_sweep_command(sweep); });
 }
+
+// --- evolve (issue 8) ---
+void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
+  CLI::App* command = app.add_subcommand(
+      "evolve", "evolve controller parameters with a genetic algorithm (resumable)");
+  command->add_option("file", evolve.file, "evolve file (TOML)")->required()->check(CLI::ExistingFile);
+  command->add_option("--db", evolve.db, "checkpoint store (SQLite), created if missing")->required();
+  command->add_option("-j,--jobs", evolve.jobs, "threads (per rank under MPI; default: all cores)");
+  command->add_option("--generations", evolve.generations,
+                      "generations in all, the initial one included (overrides the file)");
+  command->add_option("--population", evolve.population, "genomes per generation");
+  command->add_option("--trials", evolve.trials, "runs (seeds) per genome");
+  command->add_option("--seed", evolve.seed, "GA seed (overrides [evolve] seed)");
+  command->add_option("--set", evolve.sets, "override a base key, e.g. --set run.max_time_s=900")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_option("--best-out", evolve.best_out, "also write the best genome (TOML) here");
+  command->add_flag("--force-new-evolution", evolve.force_new_evolution,
+                    "add this evolution to a store that holds a different one");
+  command->add_flag("-q,--quiet", evolve.quiet, "no per-generation progress");
+  command->callback([&] { status = sf::run_evolve_command(evolve); });
+}
+// --- end evolve ---
 
 void add_export_command(CLI::App& app, sf::ExportOptions& options, int& status) {
   CLI::App* command = app.add_subcommand("export", "write every table of a result store as CSV");
@@ -132,8 +180,13 @@ int main(int argc, char** argv) {
   int status = 0;
   sf::RunOptions run;
   add_run_command(app, run, status);
+  sf::ConfigSource frames_source;
+  sf::FramesOptions frames;
+  add_frames_command(app, frames_source, frames, status);
   sf::SweepOptions sweep;
   add_sweep_command(app, sweep, status);
+  sf::EvolveOptions evolve;
+  add_evolve_command(app, evolve, status);
   sf::ExportOptions export_options;
   add_export_command(app, export_options, status);
   sf::ReportOptions report;

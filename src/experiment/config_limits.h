@@ -11,6 +11,20 @@ namespace sf {
 /// Upper bound on robot-ticks of one run (robots x ticks) accepted without complaint.
 inline constexpr double kMaxRobotTicksPerRun = 2.0e11;
 
+/// Upper bound on the memory one run may take (estimated_run_memory_bytes); sweeps run
+/// several at once.
+inline constexpr double kMaxRunMemoryBytes = 2.0 * 1024 * 1024 * 1024;
+/// Upper bound on the robot-ticks of a whole sweep (every cell x replicates): 10^14 is
+/// about a CPU-month; the paper's Experiment I needs 5e9.
+inline constexpr double kMaxRobotTicksPerSweep = 1.0e14;
+
+/// Robots x ticks of one run at its time limit.
+double robot_ticks(const SimConfig& config);
+/// The memory of a run's largest tables, estimated before anything is allocated: robots
+/// (~1 KB each), resources (~64 B), ARPC ring-buffer memories (robots x lambda points) and
+/// the GPFA visit grid (8 B per cell).
+double estimated_run_memory_bytes(const SimConfig& config);
+
 /// std::nullopt when the configuration can run; otherwise "key 'x.y': reason".
 std::optional<std::string> config_problem(const SimConfig& config);
 

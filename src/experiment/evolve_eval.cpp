@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -74,6 +75,29 @@ SimConfig genome_config(const EvolveSpec& spec, const Genome& genome, std::int64
 double trial_fitness(const EvolveSpec& spec, const TrialResult& trial) {
   if (spec.fitness == FitnessKind::kDelivered) return static_cast<double>(trial.collected);
   return trial.completion_s.value_or(spec.base.run.max_time_s);
+}
+
+std::string genome_toml(const EvolveSpec& spec, const Genome& genome,
+                        const std::vector<std::string>& comment) {
+  std::string text;
+  for (const auto& line : comment) text += "# " + line + "\n";
+  std::vector<std::string> sections;  // in order of first appearance
+  for (const auto& gene : spec.genes) {
+    const std::string section = gene.key.substr(0, gene.key.find('.'));
+    if (std::find(sections.begin(), sections.end(), section) == sections.end())
+      sections.push_back(section);
+  }
+  for (const auto& section : sections) {
+    text += fmt::format("[{}]\n", section);
+    for (std::size_t g = 0; g < spec.genes.size(); ++g) {
+      const Gene& gene = spec.genes[g];
+      if (gene.key.compare(0, section.size() + 1, section + ".") != 0) continue;
+      const std::string value = gene.integer ? std::to_string(std::llround(genome[g]))
+                                             : format_real(genome[g]);
+      text += fmt::format("{} = {}\n", gene.key.substr(section.size() + 1), value);
+    }
+  }
+  return text;
 }
 
 std::string encode_generation(const GenerationJob& job) {

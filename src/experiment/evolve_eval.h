@@ -49,6 +49,11 @@ GenerationJob decode_generation(std::string_view bytes);
 /// RoundFactory for generation payloads: task t = genome t / trials, trial t % trials.
 TaskFn evolve_task_fn(const std::string& payload);
 
+/// The genome as a TOML fragment ready to paste into an experiment file: `comment` lines
+/// (each prefixed "# "), then one [section] per section of the genes, in gene order.
+std::string genome_toml(const EvolveSpec& spec, const Genome& genome,
+                        const std::vector<std::string>& comment);
+
 std::string encode_trial(const TrialResult& trial);
 TrialResult decode_trial(std::string_view bytes);
 

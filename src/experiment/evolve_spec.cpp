@@ -267,8 +267,8 @@ void check_spec(const EvolveSpec& spec) {
       SimConfig config = spec.base;
       const ConfigValue v = gene.integer ? ConfigValue{static_cast<std::int64_t>(std::llround(value))} : ConfigValue{value};
       set_config_value(config, gene.key, v, gene.origin);
-      validate_config(config, fmt::format("{}: gene '{}' = {}", gene.origin, gene.key,
-                                          format_real(value)));
+      const std::string text = gene.integer ? std::to_string(std::llround(value)) : format_real(value);
+      validate_config(config, fmt::format("{}: gene '{}' = {}", gene.origin, gene.key, text));
     }
 }
 

@@ -50,7 +50,7 @@ SqliteDb open_store_read_only(const std::string& db_path) {
     throw StoreError(fmt::format("{}: no such store file", db_path));
   if (!has_sqlite_header(db_path))
     throw StoreError(fmt::format("{}: not an SQLite database", db_path));
-  return SqliteDb(db_path, SqliteDb::Mode::kReadOnly);
+  return SqliteDb(db_path, SqliteDb::Mode::kQueryOnly);
 }
 
 std::string_view order_of(std::string_view table) {

@@ -14,9 +14,17 @@ int run_export_command(const ExportOptions& options) {
     fmt::print(stderr, "export: --csv DIR is required (the directory for the CSV files)\n");
     return 2;
   }
+  std::error_code error;
+  if (std::filesystem::exists(options.csv_dir, error) &&
+      !std::filesystem::is_directory(options.csv_dir, error)) {
+    fmt::print(stderr, "{}: --csv needs a directory; this is a file\n", options.csv_dir);
+    return 2;
+  }
+  const NewStoreFiles new_files(options.db);
   try {
     check_store_file(options.db);
   } catch (const StoreError& e) {
+    new_files.remove_created();  // side files SQLite made while reading a bad file
     fmt::print(stderr, "{}\n", e.what());
     return 2;
   }

@@ -1,7 +1,10 @@
 #include "experiment/fidelity_bench.h"
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -19,25 +22,9 @@ namespace {
 
 std::vector<double> read_reference_times(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open reference measurements", path));
-  std::vector<double> times;
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    std::string seed, time;
-    if (!std::getline(row, seed, ',') || !std::getline(row, time, ','))
-      throw ConfigError(fmt::format("{}:{}: expected 'seed, time_s, ...'", path, line_number));
-    try {
-      times.push_back(std::stod(time));
-    } catch (const std::exception&) {
-      throw ConfigError(fmt::format("{}:{}: time_s '{}' is not a number", path, line_number, time));
-    }
-  }
-  if (times.empty()) throw ConfigError(fmt::format("{}: no measurements found", path));
-  return times;
+  if (!in || std::filesystem::is_directory(path))
+    throw ConfigError(fmt::format("{}: cannot open reference measurements", path));
+  return parse_reference_times(in, path);
 }
 
 std::vector<double> simulate_last_pickups(const FidelityBenchOptions& options, double& wall_s) {
@@ -69,6 +56,34 @@ void print_row(const char* name, const std::vector<double>& v) {
 }
 
 }  // namespace
+
+std::vector<double> parse_reference_times(std::istream& in, const std::string& name) {
+  std::vector<double> times;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::string seed, time;
+    if (!std::getline(row, seed, ',') || !std::getline(row, time, ','))
+      throw ConfigError(fmt::format("{}:{}: expected 'seed, time_s, ...'", name, line_number));
+    // Strict: the whole field (spaces aside) is a finite number >= 0 (std::stod took "12abc"
+    // as 12 and "nan" as NaN, which breaks the rank statistics).
+    const auto first = time.find_first_not_of(" \t\r");
+    const auto last = time.find_last_not_of(" \t\r");
+    const std::string_view text =
+        first == std::string::npos ? std::string_view() : std::string_view(time).substr(first, last - first + 1);
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+        !std::isfinite(value) || value < 0.0)
+      throw ConfigError(fmt::format("{}:{}: time_s '{}' is not a number >= 0", name, line_number, time));
+    times.push_back(value);
+  }
+  if (times.empty()) throw ConfigError(fmt::format("{}: no measurements found", name));
+  return times;
+}
 
 int run_fidelity_bench(const FidelityBenchOptions& options) {
   const std::vector<double> reference = read_reference_times(options.reference_csv);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 #include "experiment/mpi_codec.h"
 
@@ -365,6 +366,45 @@ int run_mpi_worker(const MpiSession& session, const RoundFactory& factory, int t
                    FarmTiming timing) {
   WorkerLoop loop(factory, std::max(threads, 1), timing);
   return loop.run(session);
+}
+
+int run_mpi_job(int threads, const RoundFactory& factory,
+                const std::function<int(TaskRunner*)>& rank0) {
+  std::optional<MpiSession> session;
+  FarmTiming timing;
+  try {
+    timing = farm_timing_from_env();
+    session.emplace(detect_mpi_launch());
+  } catch (const MpiError& e) {
+    fmt::print(stderr, "swarmforage: {}\n", e.what());
+    return 2;
+  }
+  if (session->size() == 1) return rank0(nullptr);
+  if (session->rank() != 0)
+    return run_mpi_worker(*session, factory, threads > 0 ? threads : default_threads_per_rank(*session),
+                          timing);
+  std::optional<MpiFarm> farm;
+  int status = 0;
+  try {
+    farm.emplace(*session, timing);
+    status = rank0(&*farm);
+  } catch (const MpiError& e) {
+    fmt::print(stderr,
+               "swarmforage: {}\nswarmforage: stopped; everything finished so far is in the store: "
+               "run the same command to resume\n",
+               e.what());
+    status = 1;
+  }
+  if (farm && farm->settled()) {
+    try {
+      farm->shutdown();
+      return status;
+    } catch (const MpiError& e) {
+      fmt::print(stderr, "swarmforage: {}\n", e.what());
+      status = std::max(status, 1);
+    }
+  }
+  session->abort(status);
 }
 
 }  // namespace sf

@@ -10,6 +10,7 @@
 // which matters when ranks share cores.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,5 +76,14 @@ class MpiFarm final : public TaskRunner {
 /// A worker rank's whole life: hello, rounds, goodbye. Returns the exit status (0).
 int run_mpi_worker(const MpiSession& session, const RoundFactory& factory, int threads,
                    FarmTiming timing);
+
+/// A whole MPI job for a command started by an MPI launcher. Rank 0 runs `rank0(&farm)` and
+/// returns its status; the other ranks compute with `factory` on `threads` threads each
+/// (0 = default_threads_per_rank). With a single rank it is `rank0(nullptr)`: run locally.
+/// A lost worker or an MPI failure inside rank0 is reported (work already stored is kept)
+/// with status 1; if tasks were still out, the job ends by MPI_Abort, else by MPI_Finalize.
+/// Status 2 if MPI cannot be set up.
+int run_mpi_job(int threads, const RoundFactory& factory,
+                const std::function<int(TaskRunner*)>& rank0);
 
 }  // namespace sf

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <optional>
 
 #include "experiment/mpi_codec.h"
@@ -75,13 +76,12 @@ TaskFn sweep_task_fn(const std::string& payload) {
 /// Rank 0 side: run_sweep_runs' contract on the farm.
 class FarmSweepRunner {
  public:
-  FarmSweepRunner(MpiFarm& farm, const SweepOptions& options) : farm_(farm), options_(options) {}
+  FarmSweepRunner(TaskRunner& farm, const SweepOptions& options) : farm_(farm), options_(options) {}
 
   RunnerStats operator()(const SweepSpec& spec, const std::vector<std::int64_t>& pending,
                          const RunnerOptions& runner,
                          const std::function<void(FinishedRun&&)>& on_finished,
                          const std::function<void()>& on_idle) {
-    name_ = spec.name;
     if (!options_.quiet)
       fmt::print(stderr, "{}: MPI: {}; rank 0 writes {}\n", spec.name, farm_.describe(),
                  options_.db);
@@ -102,67 +102,30 @@ class FarmSweepRunner {
         finished.error = output.error;
       }
       on_finished(std::move(finished));
-      ++stored_;
     };
     const RoundStats stats = farm_.run_round(encode_job(job), pending, callbacks);
     return {stats.finished, stats.stopped};
   }
 
-  const std::string& name() const { return name_; }
-  std::int64_t stored() const { return stored_; }
-
  private:
-  MpiFarm& farm_;
+  TaskRunner& farm_;
   const SweepOptions& options_;
-  std::string name_ = "sweep";
-  std::int64_t stored_ = 0;
 };
-
-int threads_per_rank(const SweepOptions& options, const MpiSession& session) {
-  return options.jobs > 0 ? options.jobs : default_threads_per_rank(session);
-}
-
-int run_rank0(MpiSession& session, const SweepOptions& options, FarmTiming timing) {
-  MpiFarm farm(session, timing);
-  FarmSweepRunner runner(farm, options);
-  SweepOptions master = options;
-  master.jobs = std::max(farm.slots(), 1);
-  master.run_runs = std::ref(runner);
-  int status = 0;
-  try {
-    status = run_sweep_command(master);
-  } catch (const MpiError& e) {
-    fmt::print(stderr,
-               "{}: {}\n{}: stopped; {} run(s) stored in this session are kept in {}: run the "
-               "same command to resume\n",
-               runner.name(), e.what(), runner.name(), runner.stored(), options.db);
-    status = 1;
-  }
-  if (!farm.settled()) session.abort(status);  // runs in flight on lost or busy workers
-  farm.shutdown();
-  return status;
-}
 
 }  // namespace
 
 int run_mpi_sweep_command(const SweepOptions& options) {
-  std::optional<MpiSession> session;
-  FarmTiming timing;
-  try {
-    timing = farm_timing_from_env();
-    session.emplace(detect_mpi_launch());
-  } catch (const MpiError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  }
-  if (session->size() == 1) {  // e.g. mpirun -np 1: the threaded sweep
-    SweepOptions local = options;
-    local.run_runs = run_sweep_runs;
-    return run_sweep_command(local);
-  }
-  if (session->rank() != 0)
-    return run_mpi_worker(*session, sweep_task_fn, threads_per_rank(options, *session), timing);
-  return run_rank0(*session, options, timing);
+  return run_mpi_job(options.jobs, sweep_task_fn, [&](TaskRunner* farm) {
+    SweepOptions command = options;
+    if (farm == nullptr) {  // a single rank (e.g. mpirun -np 1): the threaded sweep
+      command.run_runs = run_sweep_runs;
+      return run_sweep_command(command);
+    }
+    FarmSweepRunner runner(*farm, options);
+    command.jobs = std::max(farm->slots(), 1);
+    command.run_runs = std::ref(runner);
+    return run_sweep_command(command);
+  });
 }
 
 }  // namespace sf

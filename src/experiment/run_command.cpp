@@ -4,12 +4,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "experiment/config.h"
 #include "experiment/result_json.h"
 #include "sim/simulation.h"
+#include "viewer/recorder.h"
+#include "viewer/replay_command.h"
+#include "viewer/replay_html.h"
 
 namespace sf {
 
@@ -88,9 +92,16 @@ int run_command(const RunOptions& options) {
     return 0;
   }
   const auto start = std::chrono::steady_clock::now();
-  RunResult result = simulate(config);
+  std::optional<Recorder> recorder;
+  if (!options.replay_html.empty()) recorder.emplace(options.replay_every_ticks);
+  RunResult result = simulate(config, recorder ? &recorder->hooks() : nullptr);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!options.events_csv.empty()) write_file_atomically(options.events_csv, events_csv(result));
+  if (recorder) {
+    recorder->finish(result.events);
+    write_file_atomically(options.replay_html,
+                          build_replay_html(recorder->bytes(), replay_title(config)));
+  }
   if (options.json) {
     fmt::print("{}", run_result_json(config, result));
   } else if (!options.quiet) {

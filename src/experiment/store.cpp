@@ -236,29 +236,25 @@ void ResultStore::Impl::write_times(SqliteStatement& insert, std::int64_t run_id
   }
 }
 
-namespace {
-
-/// The store file and its SQLite side files that do not exist yet: a store that fails to
-/// open removes those it created, so a refused --db leaves the directory as it was.
-std::vector<std::string> missing_store_files(const std::string& path) {
-  std::vector<std::string> missing;
+NewStoreFiles::NewStoreFiles(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
     const std::string file = path + suffix;
     std::error_code error;
-    if (!std::filesystem::exists(file, error) && !error) missing.push_back(file);
+    if (!std::filesystem::exists(file, error) && !error) missing_.push_back(file);
   }
-  return missing;
 }
 
-}  // namespace
+void NewStoreFiles::remove_created() const {
+  std::error_code ignored;
+  for (const auto& file : missing_) std::filesystem::remove(file, ignored);
+}
 
 ResultStore::ResultStore(const std::string& path) {
-  const std::vector<std::string> created_on_failure = missing_store_files(path);
+  const NewStoreFiles new_files(path);
   try {
     impl_ = std::make_unique<Impl>(path);
   } catch (const StoreError&) {
-    std::error_code ignored;
-    for (const auto& file : created_on_failure) std::filesystem::remove(file, ignored);
+    new_files.remove_created();  // a refused --db leaves the directory as it was
     throw;
   }
 }

@@ -78,6 +78,18 @@ class ResultStore {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The files of a store (the file, -wal, -shm, -journal) that do not exist yet, so that a
+/// store that fails to open can delete those SQLite created meanwhile (call only once the
+/// connection is closed).
+class NewStoreFiles {
+ public:
+  explicit NewStoreFiles(const std::string& path);
+  void remove_created() const;
+
+ private:
+  std::vector<std::string> missing_;
+};
+
 /// True if the file starts with the SQLite header ("SQLite format 3\0"); false for a
 /// missing, empty or other file.
 bool has_sqlite_header(const std::string& path);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 namespace sf {
 
@@ -10,8 +11,10 @@ constexpr int kBusyTimeout_ms = 10'000;
 }
 
 SqliteDb::SqliteDb(const std::string& path, Mode mode) : path_(path) {
-  const int flags =
-      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (mode == Mode::kReadOnly) flags = SQLITE_OPEN_READONLY;
+  if (mode == Mode::kQueryOnly)
+    flags = access(path.c_str(), W_OK) == 0 ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
@@ -20,6 +23,7 @@ SqliteDb::SqliteDb(const std::string& path, Mode mode) : path_(path) {
     throw StoreError(fmt::format("{}: cannot open the database: {}", path, message));
   }
   sqlite3_busy_timeout(db_, kBusyTimeout_ms);
+  if (mode == Mode::kQueryOnly) exec("PRAGMA query_only = 1");
 }
 
 SqliteDb::~SqliteDb() { sqlite3_close_v2(db_); }

@@ -20,7 +20,9 @@ class StoreError : public std::runtime_error {
 
 class SqliteDb {
  public:
-  enum class Mode { kReadOnly, kReadWriteCreate };
+  /// kQueryOnly never writes (PRAGMA query_only) but opens read-write when the file allows,
+  /// so that closing the last connection removes the -wal and -shm files as a writer does.
+  enum class Mode { kReadOnly, kReadWriteCreate, kQueryOnly };
   /// Opens `path`; throws StoreError if SQLite cannot open it. A file that is not a
   /// database is only detected by the first statement (SQLite opens lazily).
   SqliteDb(const std::string& path, Mode mode);

@@ -200,9 +200,12 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
   try {
     stats = options.run_runs ? options.run_runs(p.spec, p.pending, runner, on_finished, on_idle)
                              : run_sweep_runs(p.spec, p.pending, runner, on_finished, on_idle);
-  } catch (const StoreError& e) {
+  } catch (const StoreError& e) {  // e.g. disk full: every run stored so far is whole
     progress.clear();
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr,
+               "{}; the {} runs stored so far are intact: fix that and run the same command to "
+               "resume\n",
+               e.what(), progress.done());
     return 1;
   }
   progress.clear();

@@ -87,7 +87,8 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
     const std::string origin = origin_of(file, element);
     const ConfigValue value = scalar_value(element, origin, key, " inside an axis list");
     set_config_value(scratch, key, value, origin);  // type and range check
-    const ConfigEntry& entry = entry_for(config_entries(scratch), key);
+    const std::vector<ConfigEntry> entries = config_entries(scratch);  // outlives `entry`
+    const ConfigEntry& entry = entry_for(entries, key);
     if (std::find(axis.texts.begin(), axis.texts.end(), entry.text) != axis.texts.end())
       throw ConfigError(
           fmt::format("{}: axis '{}': value {} appears twice", origin, key, entry.text));

@@ -3,8 +3,8 @@
 # file written), resume, refusal of a different sweep, --force-new-sweep, CSV export.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
-bin=$1
-root=$2
+bin=$(realpath "$1")
+root=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"

@@ -3,7 +3,7 @@
 # flight, exits 130; the same command resumes it to a store identical to an uninterrupted one.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
-bin=$1
+bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"

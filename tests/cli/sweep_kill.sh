@@ -3,7 +3,7 @@
 # must be identical apart from wall_s, and the killed store must pass integrity_check.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
-bin=$1
+bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"

@@ -1,10 +1,10 @@
 // The robot's repulsive-pheromone memory: alpha spacing, ring-buffer overwrite of the lambda
 // recorded points, chronological reporting, unbounded mode (the authors' code).
-#include "controllers/arpc/repulsive_memory.h"
-
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "controllers/arpc/repulsive_memory.h"
 
 namespace sf {
 namespace {
@@ -20,8 +20,8 @@ TEST(RepulsiveMemory, RecordsOnlyPointsAtLeastAlphaFromEveryHeldPoint) {
   RepulsiveMemory m;
   m.configure(10);
   EXPECT_TRUE(m.record({0, 0}, 0.75));
-  EXPECT_FALSE(m.record({0.74, 0}, 0.75));   // too close to (0, 0)
-  EXPECT_TRUE(m.record({0.75, 0}, 0.75));    // exactly alpha: allowed
+  EXPECT_FALSE(m.record({0.74, 0}, 0.75));     // too close to (0, 0)
+  EXPECT_TRUE(m.record({0.75, 0}, 0.75));      // exactly alpha: allowed
   EXPECT_FALSE(m.record({0.375, 0.6}, 0.75));  // 0.708 m from both
   EXPECT_TRUE(m.record({0.375, 0.7}, 0.75));   // 0.794 m from both
   EXPECT_EQ(held(m), (std::vector<Vec2>{{0, 0}, {0.75, 0}, {0.375, 0.7}}));

@@ -20,17 +20,24 @@ SimConfig config_for(ArpcVariant variant, std::int64_t seed = 1) {
   return c;
 }
 
+/// Robot 3 reports (the tests never give it a mission).
 void report(ArpcNest& nest, const std::vector<Vec2>& points, TripReport r = {}) {
-  nest.report_trip(0, points, {}, r);
+  nest.report_trip(3, points, {}, r);
 }
 
-/// Random trips' points over the arena, clustered by one update.
-void fill_map(ArpcNest& nest, std::uint64_t seed, int points) {
+/// Pairs of points 0.4 m apart at random places, over `updates` map updates.
+void fill_map(ArpcNest& nest, std::uint64_t seed, int pairs_per_update, int updates) {
   Rng rng(seed);
-  std::vector<Vec2> pts;
-  for (int i = 0; i < points; ++i) pts.push_back({rng.uniform(-6.9, 6.9), rng.uniform(-6.9, 6.9)});
-  report(nest, pts);
-  nest.post_step({80, 5.0, 16});
+  for (int u = 1; u <= updates; ++u) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < pairs_per_update; ++i) {
+      const Vec2 p{rng.uniform(-6.5, 6.5), rng.uniform(-6.5, 6.5)};
+      pts.push_back(p);
+      pts.push_back(p + Vec2::from_polar(0.4, rng.uniform(0.0, 6.28)));
+    }
+    report(nest, pts);
+    nest.post_step({80 * u, 5.0 * u, 16});
+  }
 }
 
 /// Points 0.3 m apart (< both variants' eps) over [-7.2, 7.2]^2: DBSCAN makes one cluster,
@@ -57,7 +64,7 @@ TEST(ArpcNest, MapUpdatesOnlyOnUpdatePeriodTicks) {
 TEST(ArpcNest, CandidateSelectionNeverReturnsAPointInsideACluster) {
   for (std::int64_t seed = 1; seed <= 20; ++seed) {
     ArpcNest nest(config_for(ArpcVariant::kPaper, seed));
-    fill_map(nest, static_cast<std::uint64_t>(seed), 600);
+    fill_map(nest, static_cast<std::uint64_t>(seed), 20, 4);
     ASSERT_GT(nest.map().clusters().size(), 10u);
     int chosen = 0;
     for (int i = 0; i < 200; ++i) {

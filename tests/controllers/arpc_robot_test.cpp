@@ -220,7 +220,7 @@ TEST_F(ArpcRobotFixture, ArrivalStartsASquareSpiralOfRadiusTauThenRandomSearch) 
   robot.trip.repulsion_trip = true;
   in.position = {3.0, -2.0};
   in.target = {3.02, -2.0};  // within 0.05 m: arrived
-  at_tick(9);                 // arrival is checked on any tick
+  at_tick(9);                // arrival is checked on any tick
   Command out = step();
   ASSERT_EQ(robot.phase, ArpcPhase::kSpiral);
   ASSERT_TRUE(out.set_target);

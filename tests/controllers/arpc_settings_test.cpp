@@ -20,8 +20,8 @@ TEST(ArpcSettings, PaperVariantDefaults) {
   EXPECT_EQ(s.map.merge_rule, MergeRule::kPaperEquation1);
   EXPECT_EQ(s.map.overlap_rule, OverlapRule::kCirclesIntersect);
   EXPECT_FALSE(s.map.absorb_within_slack);
-  EXPECT_EQ(s.record_period_ticks, 32);   // rho = 2 s at 16 ticks/s
-  EXPECT_EQ(s.update_period_ticks, 80);   // 5 s
+  EXPECT_EQ(s.record_period_ticks, 32);  // rho = 2 s at 16 ticks/s
+  EXPECT_EQ(s.update_period_ticks, 80);  // 5 s
   EXPECT_EQ(s.repulsion_ramp_s, 0.0);
   EXPECT_FALSE(s.empty_map_repulsion);
   EXPECT_FALSE(s.delete_worst_cluster);

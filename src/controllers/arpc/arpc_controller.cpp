@@ -27,8 +27,10 @@ void ArpcController::deliver_field_reports(Nest& nest) {
 void ArpcController::fill_snapshot(Snapshot& snapshot) const {
   for (std::uint32_t i = 0; i < robots_.size(); ++i) {
     const auto [first, second] = robots_[i].memory.chronological();
-    for (const Vec2 p : first) snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
-    for (const Vec2 p : second) snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
+    for (const Vec2 p : first)
+      snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
+    for (const Vec2 p : second)
+      snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
   }
 }
 

@@ -7,13 +7,11 @@ namespace sf {
 ArpcNest::ArpcNest(const SimConfig& config)
     : settings_(resolve_arpc_settings(config)),
       map_(settings_.map),
-      pheromones_(config.cpfa.rate_pheromone_decay, config.cpfa.pheromone_threshold),
+      cpfa_(config),
       rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kNest),
       missions_(static_cast<std::size_t>(config.swarm.robots)) {}
 
-void ArpcNest::pre_step(const TickClock& clock) {
-  if (clock.decision_tick()) pheromones_.decay(clock.time_s);
-}
+void ArpcNest::pre_step(const TickClock& clock) { cpfa_.pre_step(clock); }
 
 void ArpcNest::post_step(const TickClock& clock) {
   if (settings_.mission_timeout_s > 0.0) time_out_missions(clock.time_s);
@@ -116,12 +114,12 @@ void ArpcNest::delete_worst_cluster() {
 void ArpcNest::add_forced_cluster(Vec2 centre) {
   map_.add_cluster({centre, settings_.tau_m}, 1);
   ++stats_.forced_clusters;
-  stats_.max_clusters =
-      std::max<std::int64_t>(stats_.max_clusters, static_cast<std::int64_t>(map_.clusters().size()));
+  stats_.max_clusters = std::max<std::int64_t>(stats_.max_clusters,
+                                               static_cast<std::int64_t>(map_.clusters().size()));
 }
 
 void ArpcNest::fill_snapshot(Snapshot& snapshot) const {
-  for (const auto& p : pheromones_.items()) snapshot.pheromones.push_back({p.position, p.weight});
+  cpfa_.fill_snapshot(snapshot);
   for (const Cluster& c : map_.clusters()) {
     snapshot.clusters.push_back({static_cast<std::int64_t>(c.id), c.center, c.radius_m,
                                  static_cast<std::int64_t>(c.visits), c.members});
@@ -132,7 +130,7 @@ void ArpcNest::fill_snapshot(Snapshot& snapshot) const {
 void ArpcNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
   auto add = [&](const char* key, double value) { extras.emplace_back(key, value); };
   const ArpcNestStats& s = stats_;
-  add("pheromones_active", static_cast<double>(pheromones_.items().size()));
+  cpfa_.append_extras(extras);
   add("arpc_clusters", static_cast<double>(map_.clusters().size()));
   add("arpc_singletons", static_cast<double>(map_.singletons().size()));
   add("arpc_max_clusters", static_cast<double>(s.max_clusters));

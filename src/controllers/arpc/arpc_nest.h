@@ -14,8 +14,8 @@
 
 #include "clustering/cluster_map.h"
 #include "controllers/arpc/arpc_settings.h"
-#include "controllers/cpfa/pheromone_list.h"
 #include "controllers/controller.h"
+#include "controllers/cpfa/cpfa_controller.h"
 #include "core/rng.h"
 #include "sim/sim_config.h"
 #include "sim/snapshot.h"
@@ -29,24 +29,24 @@ struct TripReport {
   bool found_on_leg = false;     ///< picked up on the way to the target
   bool found_in_spiral = false;  ///< picked up during the spiral at the target
   bool spiral_exhausted = false;
-  bool lost_spiral = false;      ///< a lost-resource spiral ran on a CPFA-informed trip
+  bool lost_spiral = false;  ///< a lost-resource spiral ran on a CPFA-informed trip
 };
 
 struct ArpcNestStats {
-  std::int64_t reports = 0;           ///< returns that reported (with or without food)
+  std::int64_t reports = 0;  ///< returns that reported (with or without food)
   std::int64_t points_reported = 0;
-  std::int64_t map_updates = 0;       ///< updates that processed new points
+  std::int64_t map_updates = 0;  ///< updates that processed new points
   std::int64_t max_clusters = 0;
-  std::int64_t repulsion_trips = 0;   ///< repulsion targets handed out
+  std::int64_t repulsion_trips = 0;  ///< repulsion targets handed out
   std::int64_t repulsion_resolved = 0;
-  std::int64_t repulsion_found = 0;   ///< resolved repulsion trips that brought food
+  std::int64_t repulsion_found = 0;  ///< resolved repulsion trips that brought food
   std::int64_t repulsion_found_on_leg = 0;
   std::int64_t repulsion_found_in_spiral = 0;
   std::int64_t spirals_exhausted = 0;
   std::int64_t lost_spirals = 0;
-  std::int64_t empty_map_fallbacks = 0;   ///< uninformed departures: no cluster yet
-  std::int64_t no_free_fallbacks = 0;     ///< uninformed departures: no free candidate
-  std::int64_t clusters_deleted = 0;      ///< authors: worst cluster deleted, no free candidate
+  std::int64_t empty_map_fallbacks = 0;  ///< uninformed departures: no cluster yet
+  std::int64_t no_free_fallbacks = 0;    ///< uninformed departures: no free candidate
+  std::int64_t clusters_deleted = 0;     ///< authors: worst cluster deleted, no free candidate
   std::int64_t forced_clusters = 0;
   std::int64_t missions_timed_out = 0;
 };
@@ -71,8 +71,8 @@ class ArpcNest {
   /// Authors' field report: the mission spiral of `robot` found nothing (forced cluster).
   void report_spiral_exhausted(std::uint32_t robot);
 
-  PheromoneList& pheromones() { return pheromones_; }
-  const PheromoneList& pheromones() const { return pheromones_; }
+  PheromoneList& pheromones() { return cpfa_.pheromones(); }
+  const PheromoneList& pheromones() const { return cpfa_.pheromones(); }
   const ClusterMap& map() const { return map_; }
   const ArpcNestStats& stats() const { return stats_; }
   const ArpcSettings& settings() const { return settings_; }
@@ -95,7 +95,7 @@ class ArpcNest {
 
   ArpcSettings settings_;
   ClusterMap map_;
-  PheromoneList pheromones_;
+  CpfaNest cpfa_;  ///< the pheromone list and its decay, as CPFA
   Rng rng_;
   std::vector<Mission> missions_;
   ArpcNestStats stats_;

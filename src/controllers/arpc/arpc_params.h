@@ -29,8 +29,8 @@ enum class ArpcMergeRule { kAuto, kEquation1, kAuthorsCode };
 inline constexpr std::array<std::string_view, 3> kArpcMergeRuleNames = {"auto", "equation1",
                                                                         "authors-code"};
 enum class ArpcOverlapRule { kAuto, kIntersect, kCentreInsideSlack };
-inline constexpr std::array<std::string_view, 3> kArpcOverlapRuleNames = {
-    "auto", "intersect", "centre-inside-slack"};
+inline constexpr std::array<std::string_view, 3> kArpcOverlapRuleNames = {"auto", "intersect",
+                                                                          "centre-inside-slack"};
 enum class ArpcAbsorbReach { kAuto, kRadius, kRadiusPlusSlack };
 inline constexpr std::array<std::string_view, 3> kArpcAbsorbReachNames = {"auto", "radius",
                                                                           "radius-plus-slack"};
@@ -40,8 +40,8 @@ inline constexpr std::array<std::string_view, 3> kArpcEmptyMapNames = {"auto", "
                                                                        "repulsion"};
 /// Departure when none of the candidates is outside every cluster.
 enum class ArpcNoFreeCandidate { kAuto, kUninformed, kDeleteWorst };
-inline constexpr std::array<std::string_view, 3> kArpcNoFreeCandidateNames = {
-    "auto", "uninformed", "delete-worst"};
+inline constexpr std::array<std::string_view, 3> kArpcNoFreeCandidateNames = {"auto", "uninformed",
+                                                                              "delete-worst"};
 enum class ArpcSpiralShape { kAuto, kSquare, kArchimedean };
 inline constexpr std::array<std::string_view, 3> kArpcSpiralShapeNames = {"auto", "square",
                                                                           "archimedean"};
@@ -61,36 +61,37 @@ struct ArpcParams {
   double tau_area_fraction = 0.005;  ///< tau = fraction x arena area (m^2) read as metres
   /// Merge threshold of Equation 1 as a fraction of the arena area; -1 = same as tau (§5).
   double merge_tau_area_fraction = -1.0;
-  double eps_offset_m = 0.001;   ///< c in eps = alpha + c
-  double update_period_s = 5.0;  ///< cluster-map update period at the nest
+  double eps_offset_m = 0.001;     ///< c in eps = alpha + c
+  double update_period_s = 5.0;    ///< cluster-map update period at the nest
   std::int64_t candidates = 1000;  ///< uniform candidate targets drawn per repulsion choice
   /// With a full memory, p_r is multiplied by this (the authors' intended rule p_r / 0.7).
   double full_memory_return_factor = 1.0 / 0.7;
-  double spiral_gap_m = 0.26;  ///< square spiral: track spacing (2 x detection radius)
-  double spiral_step_rad = 0.3;  ///< Archimedean spiral: angle between waypoints
-  double spiral_growth_m_per_rad = 0.01;       ///< Archimedean spiral: radius per radian
+  double spiral_gap_m = 0.26;             ///< square spiral: track spacing (2 x detection radius)
+  double spiral_step_rad = 0.3;           ///< Archimedean spiral: angle between waypoints
+  double spiral_growth_m_per_rad = 0.01;  ///< Archimedean spiral: radius per radian
   double lost_spiral_growth_m_per_rad = 0.05;  ///< growth after a lost-resource spiral
-  double authors_point_radius_m = 0.4;  ///< rp of the authors' merge rule (their pi * 0.16)
+  double authors_point_radius_m = 0.4;         ///< rp of the authors' merge rule (their pi * 0.16)
   std::int64_t wall_target_tries = 50;  ///< wall-targets: draws >= 2 alpha from this trip's points
   // Variant knobs: "auto" / -1 follow `variant` (paper value / authors'-code value).
-  ArpcMemory memory = ArpcMemory::kAuto;             ///< ring-buffer / unbounded
-  double eps_m = -1.0;                               ///< alpha + c / 0.4 m
-  ArpcMergeRule merge_rule = ArpcMergeRule::kAuto;   ///< equation1 / authors-code
-  ArpcOverlapRule overlap_rule = ArpcOverlapRule::kAuto;    ///< intersect / centre-inside-slack
-  ArpcAbsorbReach absorb_reach = ArpcAbsorbReach::kAuto;    ///< radius / radius-plus-slack
-  double repulsion_ramp_s = -1.0;                    ///< 0 (always) / 120 s
-  ArpcEmptyMap empty_map = ArpcEmptyMap::kAuto;      ///< uninformed / repulsion
-  ArpcNoFreeCandidate no_free_candidate = ArpcNoFreeCandidate::kAuto;  ///< uninformed / delete-worst
-  ArpcSwitch forced_clusters = ArpcSwitch::kAuto;    ///< off / on
-  double mission_timeout_s = -1.0;                   ///< 0 (none) / 600 s
-  ArpcSwitch stale_mission_cluster = ArpcSwitch::kAuto;  ///< off / on
-  ArpcSpiralShape spiral = ArpcSpiralShape::kAuto;   ///< square / archimedean
-  std::int64_t spiral_delay_steps = -1;              ///< 0 / 6 informed steps
-  ArpcSwitch spiral_give_up = ArpcSwitch::kAuto;     ///< off / on
+  ArpcMemory memory = ArpcMemory::kAuto;                  ///< ring-buffer / unbounded
+  double eps_m = -1.0;                                    ///< alpha + c / 0.4 m
+  ArpcMergeRule merge_rule = ArpcMergeRule::kAuto;        ///< equation1 / authors-code
+  ArpcOverlapRule overlap_rule = ArpcOverlapRule::kAuto;  ///< intersect / centre-inside-slack
+  ArpcAbsorbReach absorb_reach = ArpcAbsorbReach::kAuto;  ///< radius / radius-plus-slack
+  double repulsion_ramp_s = -1.0;                         ///< 0 (always) / 120 s
+  ArpcEmptyMap empty_map = ArpcEmptyMap::kAuto;           ///< uninformed / repulsion
+  ArpcNoFreeCandidate no_free_candidate =
+      ArpcNoFreeCandidate::kAuto;                         ///< uninformed / delete-worst
+  ArpcSwitch forced_clusters = ArpcSwitch::kAuto;         ///< off / on
+  double mission_timeout_s = -1.0;                        ///< 0 (none) / 600 s
+  ArpcSwitch stale_mission_cluster = ArpcSwitch::kAuto;   ///< off / on
+  ArpcSpiralShape spiral = ArpcSpiralShape::kAuto;        ///< square / archimedean
+  std::int64_t spiral_delay_steps = -1;                   ///< 0 / 6 informed steps
+  ArpcSwitch spiral_give_up = ArpcSwitch::kAuto;          ///< off / on
   ArpcAfterSpiral after_spiral = ArpcAfterSpiral::kAuto;  ///< random-walk / wall-targets
   ArpcSwitch informed_lost_spiral = ArpcSwitch::kAuto;    ///< off / on
   ArpcStartState start_state = ArpcStartState::kAuto;     ///< departing / searching
-  ArpcSwitch survey = ArpcSwitch::kAuto;                   ///< on / off
+  ArpcSwitch survey = ArpcSwitch::kAuto;                  ///< on / off
 
   void visit_fields(FieldVisitor& v);
 };

@@ -131,9 +131,12 @@ void reset_trip(ArpcRobot& r) {
 
 std::uint8_t ArpcRobot::state_index() const {
   switch (phase) {
-    case ArpcPhase::kRepulsionLeg: return 4;
-    case ArpcPhase::kSpiral: return 5;
-    case ArpcPhase::kCpfa: break;
+    case ArpcPhase::kRepulsionLeg:
+      return 4;
+    case ArpcPhase::kSpiral:
+      return 5;
+    case ArpcPhase::kCpfa:
+      break;
   }
   return static_cast<std::uint8_t>(cpfa.state);
 }
@@ -225,19 +228,27 @@ void arpc_step(ArpcRobot& r, const ArpcStep& s, ArpcNest* nest) {
   }
   arpc_record_if_due(r, s);
   switch (r.phase) {
-    case ArpcPhase::kRepulsionLeg: return arpc_repulsion_leg(r, s);
+    case ArpcPhase::kRepulsionLeg:
+      return arpc_repulsion_leg(r, s);
     case ArpcPhase::kSpiral:
       if (decision(s)) arpc_spiralling(r, s);
       return;
-    case ArpcPhase::kCpfa: break;
+    case ArpcPhase::kCpfa:
+      break;
   }
   switch (r.cpfa.state) {
-    case CpfaState::kDeparting: cpfa_departing(r.cpfa, s.cpfa()); break;
+    case CpfaState::kDeparting:
+      cpfa_departing(r.cpfa, s.cpfa());
+      break;
     case CpfaState::kSearching:
       if (decision(s)) arpc_searching(r, s);
       break;
-    case CpfaState::kReturning: arpc_returning(r, s, nest); break;
-    case CpfaState::kSurveying: cpfa_surveying(r.cpfa, s.cpfa()); break;
+    case CpfaState::kReturning:
+      arpc_returning(r, s, nest);
+      break;
+    case CpfaState::kSurveying:
+      cpfa_surveying(r.cpfa, s.cpfa());
+      break;
   }
 }
 

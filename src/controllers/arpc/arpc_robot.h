@@ -28,11 +28,11 @@ struct ArpcRobot {
   CpfaRobot cpfa;
   ArpcPhase phase = ArpcPhase::kCpfa;
   RepulsiveMemory memory;
-  TripReport trip;              ///< outcome of the current trip, told to the nest on return
-  bool awaiting_spiral = false; ///< arrived at a repulsion target; informed steps before spiral
-  bool mission_spiral = false;  ///< the running spiral is the repulsion target's
-  bool wall_targets = false;    ///< after an exhausted spiral (authors' code)
-  bool start_pending = false;   ///< authors' start: first tick sets a wall target, searching
+  TripReport trip;               ///< outcome of the current trip, told to the nest on return
+  bool awaiting_spiral = false;  ///< arrived at a repulsion target; informed steps before spiral
+  bool mission_spiral = false;   ///< the running spiral is the repulsion target's
+  bool wall_targets = false;     ///< after an exhausted spiral (authors' code)
+  bool start_pending = false;    ///< authors' start: first tick sets a wall target, searching
   Vec2 spiral_centre;
   ArpcSpiral spiral;
   double spiral_growth_m_per_rad = 0.01;  ///< authors: becomes the lost growth for good

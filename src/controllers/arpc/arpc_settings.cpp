@@ -49,16 +49,15 @@ ClusterMapParams map_params(const ArpcParams& p, bool authors, double area_m2) {
   m.overlap_rule = overlap == ArpcOverlapRule::kCentreInsideSlack ? OverlapRule::kCentreInsideSlack
                                                                   : OverlapRule::kCirclesIntersect;
   m.authors_point_radius_m = p.authors_point_radius_m;
-  m.absorb_within_slack = pick(p.absorb_reach, authors, ArpcAbsorbReach::kRadius,
-                               ArpcAbsorbReach::kRadiusPlusSlack) ==
-                          ArpcAbsorbReach::kRadiusPlusSlack;
+  m.absorb_within_slack =
+      pick(p.absorb_reach, authors, ArpcAbsorbReach::kRadius, ArpcAbsorbReach::kRadiusPlusSlack) ==
+      ArpcAbsorbReach::kRadiusPlusSlack;
   return m;
 }
 
 void resolve_robot_knobs(const ArpcParams& p, bool authors, ArpcSettings& s) {
-  s.bounded_memory =
-      pick(p.memory, authors, ArpcMemory::kRingBuffer, ArpcMemory::kUnbounded) ==
-      ArpcMemory::kRingBuffer;
+  s.bounded_memory = pick(p.memory, authors, ArpcMemory::kRingBuffer, ArpcMemory::kUnbounded) ==
+                     ArpcMemory::kRingBuffer;
   s.repulsion_ramp_s = pick_real(p.repulsion_ramp_s, authors, 0.0, kAuthorsRepulsionRamp_s);
   s.empty_map_repulsion = pick(p.empty_map, authors, ArpcEmptyMap::kUninformed,
                                ArpcEmptyMap::kRepulsion) == ArpcEmptyMap::kRepulsion;
@@ -73,9 +72,9 @@ void resolve_robot_knobs(const ArpcParams& p, bool authors, ArpcSettings& s) {
   s.spiral_delay_steps =
       p.spiral_delay_steps >= 0 ? p.spiral_delay_steps : (authors ? kAuthorsSpiralDelaySteps : 0);
   s.spiral_give_up = pick_switch(p.spiral_give_up, authors, false, true);
-  s.wall_targets_after_spiral = pick(p.after_spiral, authors, ArpcAfterSpiral::kRandomWalk,
-                                     ArpcAfterSpiral::kWallTargets) ==
-                                ArpcAfterSpiral::kWallTargets;
+  s.wall_targets_after_spiral =
+      pick(p.after_spiral, authors, ArpcAfterSpiral::kRandomWalk, ArpcAfterSpiral::kWallTargets) ==
+      ArpcAfterSpiral::kWallTargets;
   s.informed_lost_spiral = pick_switch(p.informed_lost_spiral, authors, false, true);
   s.start_searching = pick(p.start_state, authors, ArpcStartState::kDeparting,
                            ArpcStartState::kSearching) == ArpcStartState::kSearching;

@@ -32,7 +32,7 @@ struct ArpcSettings {
   ClusterMapParams map;
   std::int64_t update_period_ticks = 80;
   std::int64_t candidates = 1000;
-  double forage_half_m = 6.915;  ///< candidates and wall targets lie in [-h, h]^2
+  double forage_half_m = 6.915;   ///< candidates and wall targets lie in [-h, h]^2
   double repulsion_ramp_s = 0.0;  ///< 0 = the repulsion target is always tried
   bool empty_map_repulsion = false;
   bool delete_worst_cluster = false;

@@ -10,12 +10,17 @@ GpfaNest::GpfaNest(const SimConfig& config)
     : cpfa_(config),
       grid_(config.arena.size_m, config.gpfa.cell_size_m),
       rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kNest),
-      forage_half_m_(config.arena.forage_half_m()) {}
+      forage_half_m_(config.arena.forage_half_m()),
+      min_points_per_visit_(config.gpfa.visit_min_points) {}
 
 void GpfaNest::report(std::span<const Vec2> trajectory) {
   if (trajectory.empty()) return;
   ++reports_;
-  grid_.add_trajectory(trajectory);
+  if (min_points_per_visit_ == 0) {
+    grid_.add_trajectory(trajectory);
+  } else {
+    grid_.add_points(trajectory, static_cast<std::int32_t>(min_points_per_visit_));
+  }
 }
 
 Vec2 GpfaNest::choose_target(Vec2 reference) {
@@ -38,6 +43,7 @@ void GpfaNest::fill_snapshot(Snapshot& snapshot) const {
 void GpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
   cpfa_.append_extras(extras);
   extras.emplace_back("gpfa_grid_trips", static_cast<double>(grid_trips_));
+  extras.emplace_back("gpfa_spiral_resumes", static_cast<double>(spiral_resumes_));
   extras.emplace_back("gpfa_reports", static_cast<double>(reports_));
   extras.emplace_back("gpfa_cells_visited", static_cast<double>(grid_.cells_visited()));
   extras.emplace_back("gpfa_cells", static_cast<double>(grid_.cell_count()));
@@ -55,7 +61,7 @@ GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
     // Robots first drive to the nest, where the first trip is chosen (as CPFA's first target
     // is the nest centre); the first reference is the nest's cell.
     robots_[i].cpfa.state = CpfaState::kReturning;
-    robots_[i].search_start = kNestCentre;
+    robots_[i].reference = kNestCentre;
   }
 }
 
@@ -81,13 +87,14 @@ std::span<const Vec2> GpfaController::trajectory(std::uint32_t robot) const {
 
 namespace {
 
-bool scanning(const GpfaRobot& r, const GpfaParams& p) {
+/// Whether the robot records its trajectory now: while it searches in a way that counts.
+bool recording(const GpfaRobot& r, const GpfaParams& p) {
   switch (r.mode) {
     case GpfaMode::kSpiral: return true;
     case GpfaMode::kToCell: return p.scan_while_travelling;
     case GpfaMode::kCpfa: break;
   }
-  return r.cpfa.state == CpfaState::kSearching;
+  return p.report_cpfa_search && r.cpfa.state == CpfaState::kSearching;
 }
 
 }  // namespace
@@ -96,7 +103,7 @@ bool scanning(const GpfaRobot& r, const GpfaParams& p) {
 /// ends (recorded on the first tick after). A full buffer overwrites its last point.
 void GpfaController::record(std::uint32_t robot, const Perception& in) {
   GpfaRobot& r = robots_[robot];
-  const bool now = scanning(r, *params_);
+  const bool now = recording(r, *params_);
   const bool started = now && !r.was_scanning;
   const bool ended = !now && r.was_scanning;
   const bool periodic = now && !started && in.clock.time_s - r.last_record_s >=
@@ -110,20 +117,26 @@ void GpfaController::record(std::uint32_t robot, const Perception& in) {
   r.last_record_s = in.clock.time_s;
 }
 
+/// In place of CPFA's random departure: resume the spiral a pickup interrupted, or drive to the
+/// cell the nest chooses.
+void GpfaController::grid_departure(GpfaRobot& r, const CpfaStep& s, Nest& nest) {
+  if (r.spiral_pending) {
+    nest.note_resume();
+  } else {
+    r.cell_target = nest.choose_target(r.reference);
+  }
+  s.out.go_to(r.cell_target, /*to_nest=*/false);
+  r.cpfa.informed = false;
+  r.cpfa.using_site_fidelity = false;
+  r.mode = GpfaMode::kToCell;
+}
+
 void GpfaController::at_nest(std::uint32_t robot, const CpfaStep& s, Nest& nest) {
   GpfaRobot& r = robots_[robot];
-  const std::span<const Vec2> report = trajectory(robot);
-  if (!report.empty()) r.search_start = report.front();
-  nest.report(report);
+  nest.report(trajectory(robot));
   r.points = 0;
   if (r.cpfa.holding_food) cpfa_deliver(r.cpfa, s, nest.pheromones());
-  if (!cpfa_informed_departure(r.cpfa, s, nest.pheromones())) {
-    r.cell_target = nest.choose_target(r.search_start);
-    s.out.go_to(r.cell_target, /*to_nest=*/false);
-    r.cpfa.informed = false;
-    r.cpfa.using_site_fidelity = false;
-    r.mode = GpfaMode::kToCell;
-  }
+  if (!cpfa_informed_departure(r.cpfa, s, nest.pheromones())) grid_departure(r, s, nest);
   cpfa_leave_nest(r.cpfa);
 }
 
@@ -135,16 +148,32 @@ void GpfaController::to_cell(GpfaRobot& r, const CpfaStep& s) {
   if (distance_sq(s.in.position, r.cell_target) >
       constants_.target_tolerance_m * constants_.target_tolerance_m)
     return;
-  r.spiral = make_square_spiral(r.cell_target, params_->spiral_gap_m, spiral_radius_m_,
+  if (r.spiral_pending) {
+    r.spiral_pending = false;
+    r.mode = GpfaMode::kSpiral;
+    r.reference = r.spiral.centre;
+    spiral_search_start(r.spiral, s);
+  } else {
+    start_spiral(r, s, r.cell_target);
+  }
+}
+
+void GpfaController::start_spiral(GpfaRobot& r, const CpfaStep& s, Vec2 centre) {
+  r.spiral = make_square_spiral(centre, params_->spiral_gap_m, spiral_radius_m_,
                                 constants_.forage_half_m);
+  r.spiral_pending = false;
   r.mode = GpfaMode::kSpiral;
+  r.reference = centre;
   spiral_search_start(r.spiral, s);
 }
 
 void GpfaController::spiral(GpfaRobot& r, const CpfaStep& s) {
   switch (spiral_search_step(r.cpfa, r.spiral, s)) {
     case SpiralSearchOutcome::kSearching: return;
-    case SpiralSearchOutcome::kPickedUp: break;  // CPFA surveys, then returns home
+    case SpiralSearchOutcome::kPickedUp:  // CPFA surveys, then returns home
+      r.spiral_pending = params_->resume_interrupted_spiral;
+      r.cell_target = s.in.position;
+      break;
     case SpiralSearchOutcome::kFinished:
       if (params_->random_walk_after_spiral) {
         r.cpfa.state = CpfaState::kSearching;

@@ -19,7 +19,9 @@ VisitGrid::VisitGrid(double arena_size_m, double cell_size_m)
       cell_m_(cell_size_m),
       origin_{-0.5 * arena_size_m, -0.5 * arena_size_m},
       visits_(static_cast<size_t>(cols_) * static_cast<size_t>(cols_), 0),
-      stamp_(visits_.size(), 0) {}
+      stamp_(visits_.size(), 0),
+      tally_stamp_(visits_.size(), 0),
+      tally_(visits_.size(), 0) {}
 
 VisitGrid::GridPoint VisitGrid::to_grid(Vec2 p) const {
   const double hi = static_cast<double>(cols_) - kInsideCell;
@@ -84,6 +86,21 @@ std::int32_t VisitGrid::add_trajectory(std::span<const Vec2> points) {
     const GridPoint next = to_grid(points[k]);
     add_segment(previous, next, counted);
     previous = next;
+  }
+  return counted;
+}
+
+std::int32_t VisitGrid::add_points(std::span<const Vec2> points, std::int32_t min_points) {
+  std::int32_t counted = 0;
+  if (points.empty()) return 0;
+  ++report_;
+  for (const Vec2& p : points) {
+    const auto cell = static_cast<size_t>(cell_of(p));
+    if (tally_stamp_[cell] != report_) tally_stamp_[cell] = report_, tally_[cell] = 0;
+    if (++tally_[cell] >= min_points) {
+      const GridPoint g = to_grid(p);
+      count(static_cast<int>(g.x), static_cast<int>(g.y), counted);
+    }
   }
   return counted;
 }

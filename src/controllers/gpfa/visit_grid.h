@@ -1,7 +1,7 @@
 #pragma once
 // GPFA's nest-side visit grid: square cells over the arena, a visit count per cell. Returning
-// robots report the points of their trajectory; every cell the polyline through them crosses
-// gains one visit (at most one per report). A new trip goes to the least-visited cell of the
+// robots report the points of their trajectory; a cell gains one visit per report if the
+// polyline through them crosses it (add_trajectory) or if it holds enough of them (add_points). A new trip goes to the least-visited cell of the
 // 3x3 block around a reference cell, clipped to the grid, ties broken by the nest's stream.
 #include <cstdint>
 #include <span>
@@ -33,6 +33,9 @@ class VisitGrid {
   /// One visit to every cell the polyline through `points` crosses (each cell once per call).
   /// A single point counts its cell. Returns the number of cells counted.
   std::int32_t add_trajectory(std::span<const Vec2> points);
+  /// One visit to every cell holding at least `min_points` of `points` (each cell once per call).
+  /// Returns the number of cells counted.
+  std::int32_t add_points(std::span<const Vec2> points, std::int32_t min_points);
   /// The least-visited cell of the 3x3 block around `cell`, clipped to the grid; among equal
   /// counts one is drawn uniformly from `rng` (a draw only when there is a tie).
   std::int32_t least_visited_around(std::int32_t cell, Rng& rng) const;
@@ -53,6 +56,8 @@ class VisitGrid {
   Vec2 origin_;
   std::vector<std::int32_t> visits_;
   std::vector<std::uint32_t> stamp_;  ///< per cell: the report that last counted it
+  std::vector<std::uint32_t> tally_stamp_;  ///< per cell: the report `tally_` belongs to
+  std::vector<std::int32_t> tally_;         ///< per cell: points of the current report
   std::uint32_t report_ = 0;
   std::int32_t cells_visited_ = 0;
 };

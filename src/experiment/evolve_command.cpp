@@ -1,0 +1,287 @@
+#include "experiment/evolve_command.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "core/rng.h"
+#include "experiment/evolve_eval.h"
+#include "experiment/evolve_store.h"
+#include "experiment/mpi_farm.h"
+#include "experiment/run_command.h"
+#include "experiment/store_sqlite.h"
+
+namespace sf {
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
+
+void on_stop_signal(int signal_number) {
+  g_stop_signal.store(signal_number);
+  g_stop_requested.store(true);
+}
+
+/// SIGINT/SIGTERM stop after the trials in flight; a second signal kills (SA_RESETHAND).
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_requested = false;
+    g_stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+/// A trial's simulation threw: the generation cannot be completed.
+class TrialError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PreparedEvolution {
+  EvolveSpec spec;
+  EvolveOverrides overrides;
+  std::unique_ptr<EvolveStore> store;
+  StoredEvolution evolution;
+  std::optional<GenerationRecord> last;  ///< the checkpoint to continue from
+};
+
+void check_targets(const EvolveOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (options.db.empty()) throw ConfigError("evolve: --db FILE is required");
+  if (fs::is_directory(options.db, error))
+    throw ConfigError(fmt::format("{}: is a directory; --db needs a store file", options.db));
+  if (fs::exists(options.db, error) && fs::file_size(options.db, error) > 0) {
+    std::FILE* file = std::fopen(options.db.c_str(), "rb");
+    char header[16] = {};
+    const bool sqlite = file && std::fread(header, 1, 16, file) == 16 &&
+                        std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
+    if (file) std::fclose(file);
+    if (!sqlite)
+      throw ConfigError(fmt::format(
+          "{}: not an SQLite database; refusing to write into it (choose another --db)",
+          options.db));
+  }
+  if (options.best_out.empty()) return;
+  const fs::path parent = fs::path(options.best_out).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, error))
+    throw ConfigError(fmt::format("--best-out {}: no directory {}", options.best_out,
+                                  parent.string()));
+}
+
+StoredEvolution select_evolution(EvolveStore& store, const EvolveSpec& spec, bool force_new) {
+  const std::string hash = evolve_hash(spec);
+  const auto stored = store.evolutions();
+  for (const auto& evolution : stored)
+    if (evolution.evolve_hash == hash) return evolution;
+  if (!stored.empty() && !force_new)
+    throw ConfigError(fmt::format(
+        "{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
+        "--force-new-evolution to add it to this store, or another --db file",
+        store.path(), stored.back().name, stored.back().evolve_hash, spec.name, hash));
+  return store.add_evolution(spec);
+}
+
+PreparedEvolution prepare(const EvolveOptions& options) {
+  if (options.jobs < 0)
+    throw ConfigError(fmt::format("--jobs {}: expected 0 (all cores) or more", options.jobs));
+  PreparedEvolution p;
+  p.overrides = {options.sets, options.population, options.generations, options.trials,
+                 options.seed};
+  p.spec = load_evolve_file(options.file, p.overrides);
+  check_targets(options);
+  p.store = std::make_unique<EvolveStore>(options.db);
+  p.evolution = select_evolution(*p.store, p.spec, options.force_new_evolution);
+  p.last = p.store->last_generation(p.evolution.evolution_id);
+  return p;
+}
+
+/// Runs every trial of a generation; nullopt if a stop request cut it short.
+std::optional<std::vector<std::vector<TrialResult>>> evaluate(
+    TaskRunner& runner, const PreparedEvolution& p, std::int64_t generation,
+    const std::vector<Genome>& genomes, const std::vector<std::int64_t>& seeds) {
+  const EvolveSpec& spec = p.spec;
+  const GenerationJob job{spec.file_path, spec.file_text, p.overrides, evolve_hash(spec), genomes,
+                          seeds};
+  std::vector<std::int64_t> tasks(genomes.size() * seeds.size());
+  for (std::size_t t = 0; t < tasks.size(); ++t) tasks[t] = static_cast<std::int64_t>(t);
+  const auto trials = static_cast<std::int64_t>(seeds.size());
+  std::vector<std::vector<TrialResult>> results(genomes.size(),
+                                                std::vector<TrialResult>(seeds.size()));
+  RoundCallbacks callbacks;
+  callbacks.stop = &g_stop_requested;
+  callbacks.on_output = [&](TaskOutput&& output) {
+    const std::int64_t genome = output.task / trials, trial = output.task % trials;
+    if (!output.error.empty())
+      throw TrialError(fmt::format("{}: generation {}, genome {}, trial {} (seed {}) failed: {}",
+                                   spec.name, generation, genome, trial, seeds[trial],
+                                   output.error));
+    results[genome][trial] = decode_trial(output.bytes);
+  };
+  const RoundStats stats = runner.run_round(encode_generation(job), tasks, callbacks);
+  if (stats.stopped) return std::nullopt;
+  return results;
+}
+
+std::vector<double> mean_fitness(const EvolveSpec& spec,
+                                 const std::vector<std::vector<TrialResult>>& trials) {
+  std::vector<double> fitness;
+  for (const auto& genome_trials : trials) {
+    double sum = 0.0;
+    for (const auto& trial : genome_trials) sum += trial_fitness(spec, trial);
+    fitness.push_back(sum / static_cast<double>(genome_trials.size()));
+  }
+  return fitness;
+}
+
+std::string fitness_label(const EvolveSpec& spec) {
+  return spec.maximise()
+             ? fmt::format("mean delivered within {} s", format_real(spec.base.run.max_time_s))
+             : fmt::format("mean completion time in s (censored at {} s)",
+                           format_real(spec.base.run.max_time_s));
+}
+
+/// One generation: breed (or initialise), evaluate, checkpoint. False if stopped.
+bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t generation,
+                    bool quiet) {
+  const EvolveSpec& spec = p.spec;
+  Rng rng = p.last ? Rng(p.last->rng_state)
+                   : Rng(static_cast<std::uint64_t>(spec.seed), StreamPurpose::kEvolve, 0);
+  GenerationRecord record;
+  record.genomes = p.last ? next_population(spec, p.last->genomes, p.last->fitness, rng)
+                          : initial_population(spec, rng);
+  record.seeds = trial_seeds(spec, generation);
+  const auto start = std::chrono::steady_clock::now();
+  auto trials = evaluate(runner, p, generation, record.genomes, record.seeds);
+  if (!trials) return false;
+  record.trials = std::move(*trials);
+  record.fitness = mean_fitness(spec, record.trials);
+  record.rng_state = rng.next_u64();
+  record.stats = generation_stats(spec, generation, record.genomes, record.fitness);
+  record.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  p.store->write_generation(p.evolution.evolution_id, record);
+  if (!quiet)
+    fmt::print(stderr,
+               "{}: generation {}/{}: best {:.4g}, mean {:.4g}, sd {:.3g}, diversity {:.3f} "
+               "({} genomes x {} trials, {:.1f} s)\n",
+               spec.name, generation, spec.generations - 1, record.stats.best_fitness,
+               record.stats.mean_fitness, record.stats.stdev_fitness, record.stats.diversity,
+               spec.population, spec.trials, record.stats.wall_s);
+  record.trials.clear();
+  p.last = std::move(record);
+  return true;
+}
+
+int report_best(const PreparedEvolution& p, const EvolveOptions& options) {
+  const GenerationRecord& last = *p.last;
+  const auto best = static_cast<std::size_t>(last.stats.best_index);
+  const std::string toml = genome_toml(
+      p.spec, last.genomes[best],
+      {fmt::format("swarmforage evolve {} (hash {}): best genome of generation {}", p.spec.name,
+                   p.evolution.evolve_hash, last.stats.generation),
+       fmt::format("fitness {} = {} over {} trials", format_real(last.fitness[best]),
+                   fitness_label(p.spec), p.spec.trials)});
+  fmt::print("{}", toml);
+  std::fflush(stdout);
+  if (options.best_out.empty()) return 0;
+  try {
+    write_file_atomically(options.best_out, toml);
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& options) {
+  const EvolveSpec& spec = p.spec;
+  const std::int64_t first = p.last ? p.last->stats.generation + 1 : 0;
+  if (first >= spec.generations && !options.quiet)
+    fmt::print(stderr, "{}: generations 0..{} already done in {}; nothing to run\n", spec.name,
+               first - 1, p.store->path());
+  else if (!options.quiet)
+    fmt::print(stderr,
+               "{}: {} genes, population {}, {} trials per genome, fitness = {}; generations "
+               "{}..{} of {} on {} -> {}\n",
+               spec.name, spec.genes.size(), spec.population, spec.trials, fitness_label(spec),
+               first, spec.generations - 1, spec.generations, runner.describe(), p.store->path());
+  StopSignals signals;
+  for (std::int64_t generation = first; generation < spec.generations; ++generation) {
+    if (g_stop_requested || !run_generation(runner, p, generation, options.quiet)) {
+      fmt::print(stderr,
+                 "{}: interrupted in generation {}; generations 0..{} are kept in {}: run the "
+                 "same command to resume\n",
+                 spec.name, generation, generation - 1, p.store->path());
+      return 128 + (g_stop_signal.load() != 0 ? g_stop_signal.load() : SIGINT);
+    }
+  }
+  if (!p.last) return 0;
+  return report_best(p, options);
+}
+
+int default_threads() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return static_cast<int>(cores > 0 ? cores : 1);
+}
+
+}  // namespace
+
+int run_evolve_on(const EvolveOptions& options, TaskRunner& runner) {
+  PreparedEvolution prepared;
+  try {
+    prepared = prepare(options);
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  } catch (const StoreError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  }
+  try {
+    return execute(runner, prepared, options);
+  } catch (const StoreError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+  } catch (const TrialError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+  } catch (const ConfigError& e) {  // a genome the configuration layer rejects
+    fmt::print(stderr, "{}\n", e.what());
+  }
+  return 1;
+}
+
+int run_evolve_command(const EvolveOptions& options) {
+  if (!mpi_launched()) {
+    ThreadTaskRunner threads(options.jobs > 0 ? options.jobs : default_threads(), evolve_task_fn);
+    return run_evolve_on(options, threads);
+  }
+  return run_mpi_job(options.jobs, evolve_task_fn, [&](TaskRunner* farm) {
+    if (farm != nullptr) return run_evolve_on(options, *farm);
+    ThreadTaskRunner threads(options.jobs > 0 ? options.jobs : default_threads(), evolve_task_fn);
+    return run_evolve_on(options, threads);
+  });
+}
+
+}  // namespace sf
