@@ -45,7 +45,7 @@ void BM_SimPaperRun(benchmark::State& state) {
   state.counters["sim_s_per_run"] =
       benchmark::Counter(sim_s / static_cast<double>(state.iterations()));
 }
-BENCHMARK(BM_SimPaperRun)->Arg(0)->Arg(2)->Iterations(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimPaperRun)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sf

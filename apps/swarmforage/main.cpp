@@ -100,14 +100,19 @@ void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
 void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
   CLI::App* command = app.add_subcommand(
       "evolve", "evolve controller parameters with a genetic algorithm (resumable)");
-  command->add_option("file", evolve.file, "evolve file (TOML)")->required()->check(CLI::ExistingFile);
-  command->add_option("--db", evolve.db, "checkpoint store (SQLite), created if missing")->required();
-  command->add_option("-j,--jobs", evolve.jobs, "threads (per rank under MPI; default: all cores)");
+  command->add_option("file", evolve.file, "evolve file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--db", evolve.db, "checkpoint store (SQLite), created if missing")
+      ->required();
+  command->add_option("-j,--jobs", evolve.jobs, "threads (per rank under MPI; default: all cores)")
+      ->check(integer_in(0, 1024));
   command->add_option("--generations", evolve.generations,
                       "generations in all, the initial one included (overrides the file)");
   command->add_option("--population", evolve.population, "genomes per generation");
   command->add_option("--trials", evolve.trials, "runs (seeds) per genome");
-  command->add_option("--seed", evolve.seed, "GA seed (overrides [evolve] seed)");
+  command->add_option("--seed", evolve.seed, "GA seed (overrides [evolve] seed)")
+      ->check(integer_in(0, INT64_MAX));
   command->add_option("--set", evolve.sets, "override a base key, e.g. --set run.max_time_s=900")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -203,7 +208,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "swarmforage: %s (see --help)\n", e.what());
+    std::fprintf(stderr, "swarmforage: %s (see --help)\n", sf::one_line(e.what()).c_str());
     return 2;
   } catch (const sf::ConfigError& e) {
     std::fprintf(stderr, "swarmforage: %s\n", e.what());

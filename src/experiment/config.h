@@ -13,11 +13,15 @@
 
 namespace sf {
 
+/// `text` with control characters spelled out (\n, \r, \xHH), so that a message quoting
+/// user input (a TOML error echoing a newline, a --set value) stays one line.
+std::string one_line(std::string_view text);
+
 /// Bad input. what() is the complete one-line message (file:line, key, expectation);
 /// commands print it and exit with status 2.
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message) : std::runtime_error(one_line(message)) {}
 };
 
 /// A value as written by a user (TOML or --set), before it is checked against a field.

@@ -81,15 +81,15 @@ void check_targets(const EvolveOptions& options) {
                         std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
     if (file) std::fclose(file);
     if (!sqlite)
-      throw ConfigError(fmt::format(
-          "{}: not an SQLite database; refusing to write into it (choose another --db)",
-          options.db));
+      throw ConfigError(
+          fmt::format("{}: not an SQLite database; refusing to write into it (choose another --db)",
+                      options.db));
   }
   if (options.best_out.empty()) return;
   const fs::path parent = fs::path(options.best_out).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, error))
-    throw ConfigError(fmt::format("--best-out {}: no directory {}", options.best_out,
-                                  parent.string()));
+    throw ConfigError(
+        fmt::format("--best-out {}: no directory {}", options.best_out, parent.string()));
 }
 
 StoredEvolution select_evolution(EvolveStore& store, const EvolveSpec& spec, bool force_new) {
@@ -98,10 +98,10 @@ StoredEvolution select_evolution(EvolveStore& store, const EvolveSpec& spec, boo
   for (const auto& evolution : stored)
     if (evolution.evolve_hash == hash) return evolution;
   if (!stored.empty() && !force_new)
-    throw ConfigError(fmt::format(
-        "{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
-        "--force-new-evolution to add it to this store, or another --db file",
-        store.path(), stored.back().name, stored.back().evolve_hash, spec.name, hash));
+    throw ConfigError(
+        fmt::format("{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
+                    "--force-new-evolution to add it to this store, or another --db file",
+                    store.path(), stored.back().name, stored.back().evolve_hash, spec.name, hash));
   return store.add_evolution(spec);
 }
 
@@ -124,8 +124,8 @@ std::optional<std::vector<std::vector<TrialResult>>> evaluate(
     TaskRunner& runner, const PreparedEvolution& p, std::int64_t generation,
     const std::vector<Genome>& genomes, const std::vector<std::int64_t>& seeds) {
   const EvolveSpec& spec = p.spec;
-  const GenerationJob job{spec.file_path, spec.file_text, p.overrides, evolve_hash(spec), genomes,
-                          seeds};
+  const GenerationJob job{spec.file_path,    spec.file_text, p.overrides,
+                          evolve_hash(spec), genomes,        seeds};
   std::vector<std::int64_t> tasks(genomes.size() * seeds.size());
   for (std::size_t t = 0; t < tasks.size(); ++t) tasks[t] = static_cast<std::int64_t>(t);
   const auto trials = static_cast<std::int64_t>(seeds.size());
@@ -165,8 +165,7 @@ std::string fitness_label(const EvolveSpec& spec) {
 }
 
 /// One generation: breed (or initialise), evaluate, checkpoint. False if stopped.
-bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t generation,
-                    bool quiet) {
+bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t generation, bool quiet) {
   const EvolveSpec& spec = p.spec;
   Rng rng = p.last ? Rng(p.last->rng_state)
                    : Rng(static_cast<std::uint64_t>(spec.seed), StreamPurpose::kEvolve, 0);
@@ -181,7 +180,8 @@ bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t gener
   record.fitness = mean_fitness(spec, record.trials);
   record.rng_state = rng.next_u64();
   record.stats = generation_stats(spec, generation, record.genomes, record.fitness);
-  record.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.stats.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   p.store->write_generation(p.evolution.evolution_id, record);
   if (!quiet)
     fmt::print(stderr,
@@ -198,12 +198,12 @@ bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t gener
 int report_best(const PreparedEvolution& p, const EvolveOptions& options) {
   const GenerationRecord& last = *p.last;
   const auto best = static_cast<std::size_t>(last.stats.best_index);
-  const std::string toml = genome_toml(
-      p.spec, last.genomes[best],
-      {fmt::format("swarmforage evolve {} (hash {}): best genome of generation {}", p.spec.name,
-                   p.evolution.evolve_hash, last.stats.generation),
-       fmt::format("fitness {} = {} over {} trials", format_real(last.fitness[best]),
-                   fitness_label(p.spec), p.spec.trials)});
+  const std::string toml =
+      genome_toml(p.spec, last.genomes[best],
+                  {fmt::format("swarmforage evolve {} (hash {}): best genome of generation {}",
+                               p.spec.name, p.evolution.evolve_hash, last.stats.generation),
+                   fmt::format("fitness {} = {} over {} trials", format_real(last.fitness[best]),
+                               fitness_label(p.spec), p.spec.trials)});
   fmt::print("{}", toml);
   std::fflush(stdout);
   if (options.best_out.empty()) return 0;

@@ -20,8 +20,8 @@ struct EvolveOptions {
   std::optional<std::int64_t> population;
   std::optional<std::int64_t> trials;
   std::optional<std::int64_t> seed;
-  std::vector<std::string> sets;  ///< --set key=value on the base configuration
-  std::string best_out;           ///< also write the best genome's TOML fragment here
+  std::vector<std::string> sets;     ///< --set key=value on the base configuration
+  std::string best_out;              ///< also write the best genome's TOML fragment here
   bool force_new_evolution = false;  ///< add an evolution to a store that holds another one
   bool quiet = false;                ///< no per-generation progress
 };

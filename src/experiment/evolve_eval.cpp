@@ -46,10 +46,10 @@ EvolveOverrides read_overrides(ByteReader& in) {
 
 std::int64_t trial_seed(const EvolveSpec& spec, std::int64_t generation, std::int64_t trial) {
   const std::uint64_t stream =
-      mix_seed(static_cast<std::uint64_t>(spec.seed), static_cast<std::uint64_t>(StreamPurpose::kEvolve),
-               kTrialSeedIndex);
-  const std::uint64_t seed = mix_seed(stream, static_cast<std::uint64_t>(generation),
-                                      static_cast<std::uint64_t>(trial));
+      mix_seed(static_cast<std::uint64_t>(spec.seed),
+               static_cast<std::uint64_t>(StreamPurpose::kEvolve), kTrialSeedIndex);
+  const std::uint64_t seed =
+      mix_seed(stream, static_cast<std::uint64_t>(generation), static_cast<std::uint64_t>(trial));
   return static_cast<std::int64_t>(seed & 0x7fff'ffff'ffff'ffffULL);
 }
 
@@ -92,8 +92,8 @@ std::string genome_toml(const EvolveSpec& spec, const Genome& genome,
     for (std::size_t g = 0; g < spec.genes.size(); ++g) {
       const Gene& gene = spec.genes[g];
       if (gene.key.compare(0, section.size() + 1, section + ".") != 0) continue;
-      const std::string value = gene.integer ? std::to_string(std::llround(genome[g]))
-                                             : format_real(genome[g]);
+      const std::string value =
+          gene.integer ? std::to_string(std::llround(genome[g])) : format_real(genome[g]);
       text += fmt::format("{} = {}\n", gene.key.substr(section.size() + 1), value);
     }
   }
@@ -162,9 +162,10 @@ TaskFn evolve_task_fn(const std::string& payload) {
   auto spec = std::make_shared<const EvolveSpec>(
       parse_evolve_text(job->file_text, job->file_path, job->overrides));
   if (evolve_hash(*spec) != job->evolve_hash)
-    throw MpiError(fmt::format("{}: this rank resolves the evolve file to hash {}, rank 0 to {} "
-                               "(different swarmforage builds?)",
-                               job->file_path, evolve_hash(*spec), job->evolve_hash));
+    throw MpiError(
+        fmt::format("{}: this rank resolves the evolve file to hash {}, rank 0 to {} "
+                    "(different swarmforage builds?)",
+                    job->file_path, evolve_hash(*spec), job->evolve_hash));
   const auto trials = static_cast<std::int64_t>(job->seeds.size());
   return [job, spec, trials](std::int64_t task) {
     const Genome& genome = job->genomes.at(static_cast<std::size_t>(task / trials));

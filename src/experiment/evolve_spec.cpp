@@ -81,16 +81,15 @@ void check_config_key(std::string_view key, std::string_view origin, std::string
     SimConfig scratch;
     set_config_value(scratch, key, ConfigValue{false}, origin);  // throws "unknown key"
   }
-  if (key == "run.seed")
-    throw ConfigError(fmt::format("{}: key 'run.seed': {}", origin, hint));
+  if (key == "run.seed") throw ConfigError(fmt::format("{}: key 'run.seed': {}", origin, hint));
 }
 
 void apply_base_section(SimConfig& base, std::string_view file, std::string_view section,
                         const toml::node& node) {
   const auto* table = node.as_table();
   if (!table)
-    throw ConfigError(fmt::format("{}: '{}' must be a [section] table", origin_of(file, node),
-                                  section));
+    throw ConfigError(
+        fmt::format("{}: '{}' must be a [section] table", origin_of(file, node), section));
   for (const auto& [name, value] : *table) {
     const std::string key = fmt::format("{}.{}", section, name.str());
     const std::string origin = origin_of(file, value);
@@ -116,16 +115,17 @@ void apply_gene_key(Gene& gene, std::string_view name, const toml::node& value,
   } else if (name == "init_rate") {
     gene.init_rate = real_in(value, origin, key, 0.0, 1e300, true);
   } else {
-    throw ConfigError(fmt::format(
-        "{}: unknown key '{}' (a gene has key, min, max, sigma, init, init_rate) in {}", origin,
-        key, file));
+    throw ConfigError(
+        fmt::format("{}: unknown key '{}' (a gene has key, min, max, sigma, init, init_rate) in {}",
+                    origin, key, file));
   }
 }
 
 /// The bounds go through the field's own setter: type and range errors come from there.
 void check_gene_bounds(Gene& gene, const toml::table& table, std::string_view file) {
   SimConfig scratch;
-  const ConfigEntry* entry = find_entry(config_entries(scratch), gene.key);
+  const std::vector<ConfigEntry> entries = config_entries(scratch);  // outlives `entry`
+  const ConfigEntry* entry = find_entry(entries, gene.key);
   if (entry->kind != FieldKind::kReal && entry->kind != FieldKind::kInteger)
     throw ConfigError(fmt::format("{}: gene '{}': only real and integer keys can evolve ({})",
                                   gene.origin, gene.key, entry->range));
@@ -147,7 +147,8 @@ Gene parse_gene(const toml::node& node, std::string_view file) {
   Gene gene;
   gene.origin = origin_of(file, node);
   if (!table)
-    throw ConfigError(fmt::format("{}: 'evolve.genes' must be [[evolve.genes]] tables", gene.origin));
+    throw ConfigError(
+        fmt::format("{}: 'evolve.genes' must be [[evolve.genes]] tables", gene.origin));
   for (const auto& [name, value] : *table)
     apply_gene_key(gene, name.str(), value, origin_of(file, value), std::string(file));
   if (gene.key.empty())
@@ -243,7 +244,8 @@ void apply_overrides(EvolveSpec& spec, const EvolveOverrides& o) {
       throw ConfigError(fmt::format("--set {}: trial seeds are derived; use --seed", assignment));
     apply_override(spec.base, assignment);
   }
-  if (o.population) spec.population = checked_override("--population", *o.population, 2, kMaxPopulation);
+  if (o.population)
+    spec.population = checked_override("--population", *o.population, 2, kMaxPopulation);
   if (o.generations)
     spec.generations = checked_override("--generations", *o.generations, 1, kMaxGenerations);
   if (o.trials) spec.trials = checked_override("--trials", *o.trials, 1, kMaxTrials);
@@ -253,8 +255,8 @@ void apply_overrides(EvolveSpec& spec, const EvolveOverrides& o) {
 /// Cross-key checks, then validate_config with every gene at its min and at its max.
 void check_spec(const EvolveSpec& spec) {
   if (spec.genes.empty())
-    throw ConfigError(fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)",
-                                  spec.file_path));
+    throw ConfigError(
+        fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)", spec.file_path));
   if (spec.elites >= spec.population)
     throw ConfigError(fmt::format("{}: evolve.elites = {} must be below the population ({})",
                                   spec.file_path, spec.elites, spec.population));
@@ -265,9 +267,12 @@ void check_spec(const EvolveSpec& spec) {
   for (const auto& gene : spec.genes)
     for (const double value : {gene.min, gene.max}) {
       SimConfig config = spec.base;
-      const ConfigValue v = gene.integer ? ConfigValue{static_cast<std::int64_t>(std::llround(value))} : ConfigValue{value};
+      const ConfigValue v = gene.integer
+                                ? ConfigValue{static_cast<std::int64_t>(std::llround(value))}
+                                : ConfigValue{value};
       set_config_value(config, gene.key, v, gene.origin);
-      const std::string text = gene.integer ? std::to_string(std::llround(value)) : format_real(value);
+      const std::string text =
+          gene.integer ? std::to_string(std::llround(value)) : format_real(value);
       validate_config(config, fmt::format("{}: gene '{}' = {}", gene.origin, gene.key, text));
     }
 }
@@ -316,9 +321,9 @@ std::string evolve_hash(const EvolveSpec& spec) {
   std::uint64_t hash = fnv1a64("swarmforage-evolve-v1\n");
   hash = fnv1a64(hex64(config_hash(spec.base)) + "\n", hash);
   for (const auto& g : spec.genes)
-    hash = fnv1a64(fmt::format("{} {} {} {} {} {}\n", g.key, format_real(g.min),
-                               format_real(g.max), format_real(g.sigma),
-                               kGeneInitNames[static_cast<int>(g.init)], format_real(g.init_rate)),
+    hash = fnv1a64(fmt::format("{} {} {} {} {} {}\n", g.key, format_real(g.min), format_real(g.max),
+                               format_real(g.sigma), kGeneInitNames[static_cast<int>(g.init)],
+                               format_real(g.init_rate)),
                    hash);
   return hex64(fnv1a64(evolve_settings_json(spec), hash));
 }

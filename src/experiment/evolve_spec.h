@@ -30,13 +30,13 @@ inline constexpr std::array<std::string_view, 2> kFitnessNames = {"delivered", "
 /// One evolved configuration key (a real or integer field).
 struct Gene {
   std::string key;
-  bool integer = false;     ///< integer field: values are rounded to whole numbers
-  double min = 0.0;         ///< inclusive bounds, inside the field's own range
+  bool integer = false;  ///< integer field: values are rounded to whole numbers
+  double min = 0.0;      ///< inclusive bounds, inside the field's own range
   double max = 1.0;
-  double sigma = 0.1;       ///< Gaussian mutation step (absolute, in the key's unit)
+  double sigma = 0.1;  ///< Gaussian mutation step (absolute, in the key's unit)
   GeneInit init = GeneInit::kUniform;
-  double init_rate = 1.0;   ///< exponential initial values: rate (mean 1/rate), clipped to max
-  std::string origin;       ///< "file:line" of the gene table
+  double init_rate = 1.0;  ///< exponential initial values: rate (mean 1/rate), clipped to max
+  std::string origin;      ///< "file:line" of the gene table
 };
 
 struct EvolveSpec {
@@ -45,15 +45,15 @@ struct EvolveSpec {
   std::string file_text;  ///< verbatim
   SimConfig base;         ///< defaults + file sections + --set overrides
   std::vector<Gene> genes;
-  std::int64_t seed = 1;         ///< GA seed: operators and trial seeds (>= 0)
-  std::int64_t population = 20;  ///< genomes per generation (>= 2)
-  std::int64_t generations = 10; ///< generations to evaluate, the initial one included
-  std::int64_t trials = 5;       ///< runs per genome (same seeds for every genome of a generation)
-  std::int64_t elites = 1;       ///< best genomes copied unchanged into the next generation
+  std::int64_t seed = 1;          ///< GA seed: operators and trial seeds (>= 0)
+  std::int64_t population = 20;   ///< genomes per generation (>= 2)
+  std::int64_t generations = 10;  ///< generations to evaluate, the initial one included
+  std::int64_t trials = 5;        ///< runs per genome (same seeds for every genome of a generation)
+  std::int64_t elites = 1;        ///< best genomes copied unchanged into the next generation
   Selection selection = Selection::kTournament;
   std::int64_t tournament_size = 2;
-  double crossover_rate = 0.5;   ///< probability that a pair of parents is crossed (uniformly)
-  double mutation_rate = 0.1;    ///< probability per gene of a Gaussian step
+  double crossover_rate = 0.5;  ///< probability that a pair of parents is crossed (uniformly)
+  double mutation_rate = 0.1;   ///< probability per gene of a Gaussian step
   BoundMode bounds = BoundMode::kClamp;
   FitnessKind fitness = FitnessKind::kDelivered;
 

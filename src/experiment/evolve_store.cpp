@@ -38,14 +38,14 @@ CREATE TABLE IF NOT EXISTS trials (
 
 std::string json_reals(const std::vector<double>& values) {
   std::string text = "[";
-  for (std::size_t i = 0; i < values.size(); ++i)
-    text += (i ? ", " : "") + format_real(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : "") + format_real(values[i]);
   return text + "]";
 }
 
 std::string json_ints(const std::vector<std::int64_t>& values) {
   std::string text = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) text += fmt::format("{}{}", i ? ", " : "", values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    text += fmt::format("{}{}", i ? ", " : "", values[i]);
   return text + "]";
 }
 
@@ -87,11 +87,12 @@ std::string genes_json(const EvolveSpec& spec) {
   std::string text = "[";
   for (std::size_t g = 0; g < spec.genes.size(); ++g) {
     const Gene& gene = spec.genes[g];
-    text += fmt::format("{}{{\"key\": {}, \"min\": {}, \"max\": {}, \"sigma\": {}, \"init\": \"{}\", "
-                        "\"init_rate\": {}}}",
-                        g ? ", " : "", json_string(gene.key), json_number(gene.min),
-                        json_number(gene.max), json_number(gene.sigma),
-                        kGeneInitNames[static_cast<int>(gene.init)], json_number(gene.init_rate));
+    text += fmt::format(
+        "{}{{\"key\": {}, \"min\": {}, \"max\": {}, \"sigma\": {}, \"init\": \"{}\", "
+        "\"init_rate\": {}}}",
+        g ? ", " : "", json_string(gene.key), json_number(gene.min), json_number(gene.max),
+        json_number(gene.sigma), kGeneInitNames[static_cast<int>(gene.init)],
+        json_number(gene.init_rate));
   }
   return text + "]";
 }
@@ -125,10 +126,11 @@ EvolveStore::~EvolveStore() = default;
 const std::string& EvolveStore::path() const { return impl_->db.path(); }
 
 std::vector<StoredEvolution> EvolveStore::evolutions() {
-  SqliteStatement query(impl_->db,
-                        "SELECT evolution_id, name, evolve_hash FROM evolutions ORDER BY evolution_id");
+  SqliteStatement query(
+      impl_->db, "SELECT evolution_id, name, evolve_hash FROM evolutions ORDER BY evolution_id");
   std::vector<StoredEvolution> out;
-  while (query.step()) out.push_back({query.column_int64(0), query.column_text(1), query.column_text(2)});
+  while (query.step())
+    out.push_back({query.column_int64(0), query.column_text(1), query.column_text(2)});
   return out;
 }
 
@@ -136,8 +138,12 @@ StoredEvolution EvolveStore::add_evolution(const EvolveSpec& spec) {
   SqliteStatement insert(impl_->db,
                          "INSERT INTO evolutions (name, file_path, file_text, evolve_hash, "
                          "base_config, genes, settings) VALUES (?, ?, ?, ?, ?, ?, ?)");
-  const std::string texts[] = {spec.name,     spec.file_path, spec.file_text, evolve_hash(spec),
-                               config_to_toml(spec.base), genes_json(spec),
+  const std::string texts[] = {spec.name,
+                               spec.file_path,
+                               spec.file_text,
+                               evolve_hash(spec),
+                               config_to_toml(spec.base),
+                               genes_json(spec),
                                evolve_settings_json(spec)};
   for (int i = 0; i < 7; ++i) insert.bind(i + 1, std::string_view(texts[i]));
   insert.run();
@@ -152,7 +158,7 @@ std::optional<GenerationRecord> EvolveStore::last_generation(std::int64_t evolut
   query.bind(1, evolution_id);
   if (!query.step()) return std::nullopt;
   GenerationRecord record;
-  record.stats = {query.column_int64(0), query.column_double(1), query.column_double(2),
+  record.stats = {query.column_int64(0),  query.column_double(1), query.column_double(2),
                   query.column_double(3), query.column_double(4), query.column_int64(5),
                   query.column_double(8)};
   record.rng_state = std::stoull(query.column_text(6), nullptr, 16);

@@ -25,7 +25,8 @@ struct GenerationStats {
   double stdev_fitness = 0.0;
   double diversity = 0.0;
   std::int64_t best_index = 0;
-  double wall_s = 0.0;  ///< wall-clock seconds of the evaluation (the only non-deterministic column)
+  double wall_s =
+      0.0;  ///< wall-clock seconds of the evaluation (the only non-deterministic column)
 };
 
 struct GenerationRecord {

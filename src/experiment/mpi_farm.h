@@ -58,11 +58,14 @@ class MpiFarm final : public TaskRunner {
     std::chrono::steady_clock::time_point last_heard;
   };
   struct Message;
+  struct Round;
 
   bool poll(Message& message);
   void handle_housekeeping(const Message& message);
   void check_alive() const;
-  void send_task(Worker& worker, std::int64_t task);
+  void start_round(const std::string& payload);
+  void fill(Worker& worker, Round& round);
+  void pump(Round& round, RoundStats& stats);
   void end_round();
   void wait_until_closed(int closing_tag);
 

@@ -53,9 +53,10 @@ TaskFn sweep_task_fn(const std::string& payload) {
   auto spec = std::make_shared<const SweepSpec>(
       parse_sweep_text(job.file_text, job.file_path, {job.sets, job.replicates}));
   if (sweep_hash(*spec) != job.sweep_hash)
-    throw MpiError(fmt::format("{}: this rank resolves the sweep to hash {}, rank 0 to {} "
-                               "(different swarmforage builds?)",
-                               job.file_path, sweep_hash(*spec), job.sweep_hash));
+    throw MpiError(
+        fmt::format("{}: this rank resolves the sweep to hash {}, rank 0 to {} "
+                    "(different swarmforage builds?)",
+                    job.file_path, sweep_hash(*spec), job.sweep_hash));
   return [spec](std::int64_t run_index) {
     const SweepRun run = sweep_run(*spec, run_index);
     const auto start = std::chrono::steady_clock::now();

@@ -8,7 +8,8 @@
 namespace sf {
 
 TaskPool::TaskPool(int threads, TaskFn fn) : fn_(std::move(fn)) {
-  for (int t = 0; t < std::max(threads, 1); ++t) threads_.emplace_back(&TaskPool::worker_loop, this);
+  for (int t = 0; t < std::max(threads, 1); ++t)
+    threads_.emplace_back(&TaskPool::worker_loop, this);
 }
 
 TaskPool::~TaskPool() {

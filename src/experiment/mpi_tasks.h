@@ -64,9 +64,9 @@ struct RoundCallbacks {
   /// Called on the calling thread once per finished task; if it throws, no further task
   /// starts, the tasks in flight are discarded, and the exception leaves run_round.
   std::function<void(TaskOutput&&)> on_output;
-  std::function<void()> on_idle;               ///< called at least every idle_period
+  std::function<void()> on_idle;  ///< called at least every idle_period
   std::chrono::milliseconds idle_period{100};
-  const std::atomic<bool>* stop = nullptr;     ///< once true, no further task starts
+  const std::atomic<bool>* stop = nullptr;  ///< once true, no further task starts
 };
 
 struct RoundStats {

@@ -72,10 +72,14 @@ std::int64_t spiral_leg_gaps(std::int64_t leg, std::int64_t robot_index, std::in
 
 Vec2 spiral_leg_direction(std::int64_t leg) {
   switch (leg % kLegsPerCircuit) {
-    case 0: return {0.0, 1.0};
-    case 1: return {1.0, 0.0};
-    case 2: return {0.0, -1.0};
-    default: return {-1.0, 0.0};
+    case 0:
+      return {0.0, 1.0};
+    case 1:
+      return {1.0, 0.0};
+    case 2:
+      return {0.0, -1.0};
+    default:
+      return {-1.0, 0.0};
   }
 }
 
@@ -119,7 +123,8 @@ SquareSpiral make_spiral(Vec2 centre, double gap_m, double max_radius_m, double 
   s.clip_half_m = clip_half_m;
   s.robot_index = robot_index;
   s.robots = robots;
-  // The robot starts at the centre; it needs a first drive if the first inside leg starts elsewhere.
+  // The robot starts at the centre; it needs a first drive if the first inside leg starts
+  // elsewhere.
   if (settle(s)) s.to_leg_start = distance_sq(clamp_to(s.leg_start, clip_half_m), centre) > 0.0;
   return s;
 }

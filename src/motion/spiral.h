@@ -13,9 +13,9 @@
 // Bounds (both optional, +infinity by default):
 //   max_radius_m  Chebyshev (square) distance from the centre. The first leg whose end corner
 //                 would lie beyond it is driven only up to the radius square and is the last
-//                 leg: it closes the outermost ring, so with radius n * gap every point within
-//                 n * gap of the centre (Chebyshev) lies within gap / sqrt(2) of the path
-//                 (DDSA's detection radius for its gap; gap / 2 between closed rings);
+//                 leg: it closes the outermost ring, so with radius r every point within
+//                 floor(r / gap) * gap of the centre (Chebyshev) lies within gap / sqrt(2) of the
+//                 path (DDSA's detection radius for its gap; gap / 2 between closed rings);
 //   clip_half_m   legs are clipped to the square [-clip, clip]^2 centred on the world origin
 //                 (the forage square): a leg whose track lies outside is skipped, and the robot
 //                 drives from the clipped end of the last inside leg to the clipped start of the
@@ -42,10 +42,10 @@ struct SquareSpiral {
   double clip_half_m = kUnboundedM;   ///< half-side of the clip square centred on (0, 0)
   std::int64_t robot_index = 1;       ///< i in 1..robots; 1 of 1 = the plain spiral
   std::int64_t robots = 1;
-  std::int64_t leg = 0;        ///< leg being driven
-  Vec2 leg_start;              ///< unclipped start corner of `leg`
-  bool to_leg_start = false;   ///< heading first to the clipped start of `leg` (after skipped legs)
-  bool final_leg = false;      ///< `leg` is cut at the radius and is the last one
+  std::int64_t leg = 0;       ///< leg being driven
+  Vec2 leg_start;             ///< unclipped start corner of `leg`
+  bool to_leg_start = false;  ///< heading first to the clipped start of `leg` (after skipped legs)
+  bool final_leg = false;     ///< `leg` is cut at the radius and is the last one
   bool done = false;
   std::int64_t waypoints_reached = 0;  ///< advance() calls that moved on (telemetry)
 

@@ -21,8 +21,24 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+/// The spec as printable text: control characters as \xHH, so the message stays one line.
+std::string printable(std::string_view spec) {
+  std::string out;
+  for (const char c : spec) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else {
+      std::array<char, 8> hex{};
+      std::snprintf(hex.data(), hex.size(), "\\x%02x", byte);
+      out += hex.data();
+    }
+  }
+  return out;
+}
+
 [[noreturn]] void fail(std::string_view spec) {
-  throw TimeSpecError("bad time '" + std::string(spec) +
+  throw TimeSpecError("bad time '" + printable(spec) +
                       "': expected a number with a unit, e.g. 90s, 0.25m, 2.75min or 1h");
 }
 

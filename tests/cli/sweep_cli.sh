@@ -95,9 +95,10 @@ PY
 expect_bad "export missing" "missing.sqlite" export missing.sqlite --csv bad.sqlite
 expect_bad "export text" "notes.txt: not an SQLite database" export notes.txt --csv bad.sqlite
 
-# The paper sweeps parse and validate (a bad axis would exit 2 before any run).
-for experiment in exp1 exp2 exp3; do
-  "$bin" sweep "$root/experiments/paper/$experiment.toml" --db bad.sqlite --replicates 0 2> paper.log && fail "$experiment"
-  grep -q "replicates 0" paper.log || { cat paper.log; fail "$experiment.toml does not parse"; }
+# The paper sweeps parse, validate and run (one replicate of one simulated second per cell).
+for experiment in exp1 exp2 exp3 ../arpc_variants; do
+  "$bin" sweep "$root/experiments/paper/$experiment.toml" --db "paper-$(basename $experiment).sqlite" \
+    --replicates 1 --set run.max_time_s=1 --quiet 2> paper.log || { cat paper.log; fail "$experiment.toml does not run"; }
+  grep -q "runs done" paper.log || { cat paper.log; fail "$experiment.toml: no summary"; }
 done
 echo "PASS"

@@ -1,10 +1,11 @@
 // GPFA's robot and nest on hand-built perceptions: the grid trip, the spiral, reporting the
 // trajectory at the nest, resuming a spiral cut short by a pickup; and whole small runs.
+#include "controllers/gpfa/gpfa_controller.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "controllers/gpfa/gpfa_controller.h"
 #include "experiment/result_json.h"
 #include "sim/simulation.h"
 

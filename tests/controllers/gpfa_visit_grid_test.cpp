@@ -44,8 +44,8 @@ TEST(VisitGrid, TrajectoryVisitsEveryCrossedCellOnceMatchingBruteForce) {
   Rng rng(7);
   for (int trial = 0; trial < 300; ++trial) {
     VisitGrid g(14.0, 1.0);
-    const Vec2 a{rng.uniform(-7.5, 7.5), rng.uniform(-7.5, 7.5)};
-    const Vec2 b{rng.uniform(-7.5, 7.5), rng.uniform(-7.5, 7.5)};
+    const Vec2 a{rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0)};
+    const Vec2 b{rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0)};
     const std::vector<Vec2> path = {a, b};
     const std::int32_t counted = g.add_trajectory(path);
     const std::set<std::int32_t> expected = sampled_cells(g, a, b);
@@ -62,7 +62,8 @@ TEST(VisitGrid, TrajectoryVisitsEveryCrossedCellOnceMatchingBruteForce) {
     for (std::int32_t c : got) {
       bool has_neighbour = got.size() == 1;
       for (std::int32_t d : got)
-        has_neighbour |= std::abs(col_of(g, c) - col_of(g, d)) + std::abs(row_of(g, c) - row_of(g, d)) == 1;
+        has_neighbour |=
+            std::abs(col_of(g, c) - col_of(g, d)) + std::abs(row_of(g, c) - row_of(g, d)) == 1;
       EXPECT_TRUE(has_neighbour) << trial;
     }
   }
@@ -82,13 +83,17 @@ TEST(VisitGrid, AReportCountsACellOnceAndEveryReportCounts) {
   EXPECT_EQ(g.visits(g.cell_of({0.5, 0.5})), 2);
   EXPECT_EQ(g.cells_visited(), 3);
   EXPECT_EQ(g.add_trajectory({}), 0);
+  // Points outside the grid move to its nearest point first: this path runs along row 7 only.
+  const std::vector<Vec2> from_outside = {{-20.0, 0.5}, {-6.5, 0.5}};
+  EXPECT_EQ(g.add_trajectory(from_outside), 1);
+  EXPECT_EQ(g.visits(7 * 14), 1);
 }
 
 TEST(VisitGrid, PointsRuleNeedsEnoughPointsInACell) {
   VisitGrid g(14.0, 1.0);
   // Four points in one cell, two spilled into its east neighbour.
-  const std::vector<Vec2> points = {{0.2, 0.2}, {0.8, 0.2}, {1.05, 0.3}, {1.1, 0.5},
-                                    {0.8, 0.8}, {0.2, 0.8}};
+  const std::vector<Vec2> points = {{0.2, 0.2}, {0.8, 0.2}, {1.05, 0.3},
+                                    {1.1, 0.5}, {0.8, 0.8}, {0.2, 0.8}};
   EXPECT_EQ(g.add_points(points, 3), 1);
   EXPECT_EQ(g.visits(g.cell_of({0.5, 0.5})), 1);
   EXPECT_EQ(g.visits(g.cell_of({1.5, 0.5})), 0);
@@ -153,11 +158,11 @@ void expect_uniform_block(std::int32_t cell, int block_size) {
 }
 
 TEST(VisitGrid, TiesAreBrokenUniformlyInsideTheClippedBlock) {
-  expect_uniform_block(7 * 14 + 7, 9);  // interior
-  expect_uniform_block(7 * 14 + 0, 6);  // west edge
-  expect_uniform_block(13 * 14 + 5, 6); // north edge
-  expect_uniform_block(0, 4);           // south-west corner
-  expect_uniform_block(195, 4);         // north-east corner
+  expect_uniform_block(7 * 14 + 7, 9);   // interior
+  expect_uniform_block(7 * 14 + 0, 6);   // west edge
+  expect_uniform_block(13 * 14 + 5, 6);  // north edge
+  expect_uniform_block(0, 4);            // south-west corner
+  expect_uniform_block(195, 4);          // north-east corner
 }
 
 TEST(VisitGrid, TieBreaksFollowTheStream) {

@@ -84,12 +84,13 @@ TEST(EvolveSpec, ErrorsNameFileLineAndKey) {
                 "min = 0.1\nmax = 0.2"),
        "appears twice"},
       {replaced(v, "init_rate = 0.1\n", ""), "needs init_rate"},
-      {replaced(v, "selection = \"roulette\"", "selection = \"best\""), "f.toml:11: key 'evolve.selection'"},
+      {replaced(v, "selection = \"roulette\"", "selection = \"best\""),
+       "f.toml:11: key 'evolve.selection'"},
       {replaced(v, "robots = 4", "robot = 4"), "f.toml:2: unknown key 'swarm.robot'"},
       {replaced(v, "generations = 3", "elites = 6"), "evolve.elites = 6 must be below"},
       {replaced(v, "key = \"arpc.lambda\"\n", ""), "f.toml:17: gene without 'key'"},
       {"[swarm]\nrobots = 4\n", "f.toml: no [evolve] table"},
-      {replaced(v, "[evolve]", "[evolv]"), "f.toml:6: unknown key 'evolv.name'"},
+      {replaced(v, "[evolve]", "[evolv]"), "f.toml:12: unknown key 'evolv.fitness'"},
       {replaced(v, "seed = 3", "seed = 3 ="), "f.toml:7"},
   };
   for (const auto& c : cases) {
@@ -115,8 +116,8 @@ TEST(EvolveSpec, OverridesAreChecked) {
 
 TEST(EvolveSpec, GeneBoundsMustGiveValidConfigurations) {
   // 100000 resources do not fit a 4 m arena: the gene's max is checked with validate_config.
-  const std::string text = replaced(replaced(kValid, "max = 80", "max = 100000"),
-                                    "\"arpc.lambda\"", "\"resources.count\"");
+  const std::string text = replaced(replaced(kValid, "max = 80", "max = 100000"), "\"arpc.lambda\"",
+                                    "\"resources.count\"");
   EXPECT_NE(error_of(text).find("gene 'resources.count' = 100000"), std::string::npos)
       << error_of(text);
 }

@@ -82,8 +82,8 @@ TEST(MpiEnv, OnlyLaunchersCountAsMpi) {
   EXPECT_TRUE(launch_with({{"PMIX_RANK", "1"}}).launched);
   EXPECT_EQ(launch_with({{"PMI_RANK", "0"}, {"PMI_SIZE", "4"}}).declared_size, 4);
   EXPECT_FALSE(launch_with({{"PMI_RANK", "0"}}).launched);
-  const MpiLaunch srun = launch_with(
-      {{"SLURM_PROCID", "2"}, {"SLURM_STEP_ID", "0"}, {"SLURM_STEP_NUM_TASKS", "8"}});
+  const MpiLaunch srun =
+      launch_with({{"SLURM_PROCID", "2"}, {"SLURM_STEP_ID", "0"}, {"SLURM_STEP_NUM_TASKS", "8"}});
   EXPECT_TRUE(srun.launched);
   EXPECT_EQ(srun.declared_size, 8);
   EXPECT_EQ(launch_with({{"PMIX_RANK", "0"}, {"SLURM_STEP_ID", "1"}, {"SLURM_STEP_NUM_TASKS", "6"}})

@@ -82,9 +82,9 @@ TEST(Spiral, CornersOfThePlainSpiral) {
   const Path path = follow(make_square_spiral(c, g, 3 * g), c);
   // Radius 3 gaps: after the corner (-3, -3) the next, (-3, 4), lies beyond; that leg is cut at
   // the radius, at (-3, 3), and closes the ring.
-  const std::vector<Vec2> expected_gaps = {{0, 1},  {1, 1},   {1, -1}, {-1, -1}, {-1, 2}, {2, 2},
-                                           {2, -2}, {-2, -2}, {-2, 3}, {3, 3},   {3, -3}, {-3, -3},
-                                           {-3, 3}};
+  const std::vector<Vec2> expected_gaps = {{0, 1},  {1, 1},   {1, -1},  {-1, -1}, {-1, 2},
+                                           {2, 2},  {2, -2},  {-2, -2}, {-2, 3},  {3, 3},
+                                           {3, -3}, {-3, -3}, {-3, 3}};
   ASSERT_EQ(path.size(), 1 + expected_gaps.size());
   for (size_t k = 0; k < expected_gaps.size(); ++k) {
     EXPECT_NEAR(path[k + 1].x, c.x + g * expected_gaps[k].x, 1e-12) << k;
@@ -104,17 +104,17 @@ TEST(Spiral, StaysWithinItsRadiusAndStopsBeforeTheNextCornerBeyondIt) {
 
 TEST(Spiral, CoversItsRadiusSquareWithinGapOverRootTwo) {
   // Between closed rings the worst point is gap / 2 away; beside the corners of the outermost
-  // ring, up to 5/8 gap.
+  // ring, up to 5/8 gap. A radius between multiples of the gap covers its last whole multiple.
   for (double radius_gaps : {1.0, 2.0, 3.0, 6.0, 2.5, 4.7}) {
     const double g = 0.18;
     const Vec2 c{-1.0, 2.0};
-    const double radius = radius_gaps * g;
-    const Path path = follow(make_square_spiral(c, g, radius + 1e-9), c);
-    const double worst = worst_gap({path}, c, radius);
+    const Path path = follow(make_square_spiral(c, g, radius_gaps * g + 1e-9), c);
+    const double covered = std::floor(radius_gaps) * g;
+    const double worst = worst_gap({path}, c, covered);
     EXPECT_LE(worst, kCovered * g) << radius_gaps;
     EXPECT_GE(worst, 0.5 * g) << radius_gaps;
-    // Beyond the radius coverage fails.
-    EXPECT_GT(worst_gap({path}, c, radius + g), 0.9 * g) << radius_gaps;
+    // A gap further out coverage fails.
+    EXPECT_GT(worst_gap({path}, c, covered + g), 0.9 * g) << radius_gaps;
   }
 }
 

@@ -49,14 +49,16 @@ void DdsaController::to_spiral(DdsaRobot& r, const CpfaStep& s) {
 void DdsaController::spiral(std::uint32_t robot, const CpfaStep& s) {
   DdsaRobot& r = robots_[robot];
   switch (spiral_search_step(r.cpfa, r.spiral, s)) {
-    case SpiralSearchOutcome::kSearching: return;
+    case SpiralSearchOutcome::kSearching:
+      return;
     case SpiralSearchOutcome::kPickedUp:
       // DDSA has no survey: straight home (cpfa_try_pickup already aimed at the nest).
       r.cpfa.state = CpfaState::kReturning;
       r.resume = s.in.position;
       r.mode = DdsaMode::kReturning;
       return;
-    case SpiralSearchOutcome::kFinished: break;
+    case SpiralSearchOutcome::kFinished:
+      break;
   }
   r.finish_unreported = true;
   if (params_->after_spiral == DdsaAfterSpiral::kRestart) {
@@ -64,6 +66,7 @@ void DdsaController::spiral(std::uint32_t robot, const CpfaStep& s) {
     r.resume = kNestCentre;
     r.target_pending = true;
     r.mode = DdsaMode::kToSpiral;
+    to_spiral(r, s);
     return;
   }
   r.mode = DdsaMode::kFallback;
@@ -108,10 +111,18 @@ void DdsaController::step(std::uint32_t robot, const Perception& in, Nest* nest,
     r.finish_unreported = false;
   }
   switch (r.mode) {
-    case DdsaMode::kToSpiral: to_spiral(r, s); break;
-    case DdsaMode::kSpiral: spiral(robot, s); break;
-    case DdsaMode::kReturning: returning(r, s, nest); break;
-    case DdsaMode::kFallback: fallback(r, s, nest); break;
+    case DdsaMode::kToSpiral:
+      to_spiral(r, s);
+      break;
+    case DdsaMode::kSpiral:
+      spiral(robot, s);
+      break;
+    case DdsaMode::kReturning:
+      returning(r, s, nest);
+      break;
+    case DdsaMode::kFallback:
+      fallback(r, s, nest);
+      break;
   }
 }
 

@@ -37,15 +37,15 @@ class DdsaNest {
 
 enum class DdsaMode : std::uint8_t { kToSpiral, kSpiral, kReturning, kFallback };
 inline constexpr std::array<std::string_view, 7> kDdsaStateNames = {
-    "to_spiral",          "spiralling",          "returning",         "fallback_departing",
+    "to_spiral",          "spiralling",         "returning",         "fallback_departing",
     "fallback_searching", "fallback_returning", "fallback_surveying"};
 
 struct DdsaRobot {
   CpfaRobot cpfa;  ///< pickup bookkeeping; the whole state machine in fallback
   DdsaMode mode = DdsaMode::kToSpiral;
   SquareSpiral spiral;
-  Vec2 resume;                ///< where the spiral is taken up again (pickup point, or the nest)
-  bool target_pending = true; ///< `resume` still has to be set as the mover's target
+  Vec2 resume;                 ///< where the spiral is taken up again (pickup point, or the nest)
+  bool target_pending = true;  ///< `resume` still has to be set as the mover's target
   bool finish_unreported = false;
 };
 

@@ -68,9 +68,12 @@ GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
 std::uint8_t GpfaController::state_index(std::uint32_t robot) const {
   const GpfaRobot& r = robots_[robot];
   switch (r.mode) {
-    case GpfaMode::kToCell: return 4;
-    case GpfaMode::kSpiral: return 5;
-    case GpfaMode::kCpfa: break;
+    case GpfaMode::kToCell:
+      return 4;
+    case GpfaMode::kSpiral:
+      return 5;
+    case GpfaMode::kCpfa:
+      break;
   }
   return static_cast<std::uint8_t>(r.cpfa.state);
 }
@@ -90,9 +93,12 @@ namespace {
 /// Whether the robot records its trajectory now: while it searches in a way that counts.
 bool recording(const GpfaRobot& r, const GpfaParams& p) {
   switch (r.mode) {
-    case GpfaMode::kSpiral: return true;
-    case GpfaMode::kToCell: return p.scan_while_travelling;
-    case GpfaMode::kCpfa: break;
+    case GpfaMode::kSpiral:
+      return true;
+    case GpfaMode::kToCell:
+      return p.scan_while_travelling;
+    case GpfaMode::kCpfa:
+      break;
   }
   return p.report_cpfa_search && r.cpfa.state == CpfaState::kSearching;
 }
@@ -106,8 +112,8 @@ void GpfaController::record(std::uint32_t robot, const Perception& in) {
   const bool now = recording(r, *params_);
   const bool started = now && !r.was_scanning;
   const bool ended = !now && r.was_scanning;
-  const bool periodic = now && !started && in.clock.time_s - r.last_record_s >=
-                                               params_->report_period_s - 1e-9;
+  const bool periodic =
+      now && !started && in.clock.time_s - r.last_record_s >= params_->report_period_s - 1e-9;
   r.was_scanning = now;
   if (!(started || ended || periodic)) return;
   const std::span<Vec2> slots = buffer(robot);
@@ -159,8 +165,8 @@ void GpfaController::to_cell(GpfaRobot& r, const CpfaStep& s) {
 }
 
 void GpfaController::start_spiral(GpfaRobot& r, const CpfaStep& s, Vec2 centre) {
-  r.spiral = make_square_spiral(centre, params_->spiral_gap_m, spiral_radius_m_,
-                                constants_.forage_half_m);
+  r.spiral =
+      make_square_spiral(centre, params_->spiral_gap_m, spiral_radius_m_, constants_.forage_half_m);
   r.spiral_pending = false;
   r.mode = GpfaMode::kSpiral;
   r.reference = centre;
@@ -169,7 +175,8 @@ void GpfaController::start_spiral(GpfaRobot& r, const CpfaStep& s, Vec2 centre) 
 
 void GpfaController::spiral(GpfaRobot& r, const CpfaStep& s) {
   switch (spiral_search_step(r.cpfa, r.spiral, s)) {
-    case SpiralSearchOutcome::kSearching: return;
+    case SpiralSearchOutcome::kSearching:
+      return;
     case SpiralSearchOutcome::kPickedUp:  // CPFA surveys, then returns home
       r.spiral_pending = params_->resume_interrupted_spiral;
       r.cell_target = s.in.position;
@@ -192,9 +199,14 @@ void GpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest,
   record(robot, in);
   const CpfaStep s{constants_, in, out};
   switch (r.mode) {
-    case GpfaMode::kToCell: to_cell(r, s); return;
-    case GpfaMode::kSpiral: spiral(r, s); return;
-    case GpfaMode::kCpfa: break;
+    case GpfaMode::kToCell:
+      to_cell(r, s);
+      return;
+    case GpfaMode::kSpiral:
+      spiral(r, s);
+      return;
+    case GpfaMode::kCpfa:
+      break;
   }
   if (r.cpfa.state == CpfaState::kReturning && nest != nullptr) {
     at_nest(robot, s, *nest);

@@ -1,8 +1,9 @@
 #pragma once
 // GPFA's nest-side visit grid: square cells over the arena, a visit count per cell. Returning
 // robots report the points of their trajectory; a cell gains one visit per report if the
-// polyline through them crosses it (add_trajectory) or if it holds enough of them (add_points). A new trip goes to the least-visited cell of the
-// 3x3 block around a reference cell, clipped to the grid, ties broken by the nest's stream.
+// polyline through them crosses it (add_trajectory) or if it holds enough of them (add_points). A
+// new trip goes to the least-visited cell of the 3x3 block around a reference cell, clipped to the
+// grid, ties broken by the nest's stream.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,7 +32,8 @@ class VisitGrid {
   const std::vector<std::int32_t>& counts() const { return visits_; }
 
   /// One visit to every cell the polyline through `points` crosses (each cell once per call).
-  /// A single point counts its cell. Returns the number of cells counted.
+  /// A single point counts its cell; points outside the grid are first moved to its nearest
+  /// point. Returns the number of cells counted.
   std::int32_t add_trajectory(std::span<const Vec2> points);
   /// One visit to every cell holding at least `min_points` of `points` (each cell once per call).
   /// Returns the number of cells counted.
@@ -55,7 +57,7 @@ class VisitGrid {
   double cell_m_;
   Vec2 origin_;
   std::vector<std::int32_t> visits_;
-  std::vector<std::uint32_t> stamp_;  ///< per cell: the report that last counted it
+  std::vector<std::uint32_t> stamp_;        ///< per cell: the report that last counted it
   std::vector<std::uint32_t> tally_stamp_;  ///< per cell: the report `tally_` belongs to
   std::vector<std::int32_t> tally_;         ///< per cell: points of the current report
   std::uint32_t report_ = 0;

@@ -1,0 +1,172 @@
+// DDSA's robot on hand-built perceptions: the interlocking spiral it follows, leaving it for a
+// delivery and resuming where it left, and what it does once the spiral has left the arena;
+// and whole small runs.
+#include "controllers/ddsa/ddsa_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "experiment/result_json.h"
+#include "sim/simulation.h"
+
+namespace sf {
+namespace {
+
+struct DdsaFixture : ::testing::Test {
+  SimConfig config;
+  std::vector<Vec2> food;
+  UniformGrid grid;
+  Perception in;
+  std::int64_t tick = 0;
+  std::uint32_t robot = 0;
+
+  void SetUp() override {
+    config.swarm.algorithm = Algorithm::kDdsa;
+    config.swarm.robots = 3;
+    set_food({});
+    advance(0);
+  }
+  void set_food(std::vector<Vec2> items) {
+    food = std::move(items);
+    grid.rebuild(food, 0.5, {{-7, -7}, {7, 7}});
+  }
+  void advance(std::int64_t ticks) {
+    tick += ticks;
+    in.clock = {tick, static_cast<double>(tick) / 16.0, 16};
+  }
+  Command step(DdsaController& c, DdsaNest& nest) {
+    Command out;
+    ResourceSensor sensor(grid);
+    in.resources = &sensor;
+    in.in_nest = in.position.norm_sq() < kNestRadius_m * kNestRadius_m;
+    c.step(robot, in, in.in_nest ? &nest : nullptr, out);
+    if (out.set_target) in.target = out.target;
+    in.resources = nullptr;
+    return out;
+  }
+  /// Drives straight at the target at 0.16 m/s until `done`.
+  template <class Done>
+  void follow(DdsaController& c, DdsaNest& nest, Done done, int max_ticks = 400000) {
+    constexpr double kStepM = 0.16 / 16.0;
+    for (int n = 0; n < max_ticks && !done(); ++n) {
+      const Vec2 to = in.target - in.position;
+      if (to.norm() > 0.0) in.heading_rad = to.angle();
+      in.position = to.norm() <= kStepM ? in.target : in.position + to * (kStepM / to.norm());
+      advance(1);
+      step(c, nest);
+    }
+  }
+  std::string_view state(const DdsaController& c) {
+    return DdsaController::state_names()[c.state_index(robot)];
+  }
+};
+
+TEST_F(DdsaFixture, EachRobotStartsItsOwnInterlockingSpiralAtTheNest) {
+  DdsaController c(config, 3);
+  DdsaNest nest(config);
+  for (robot = 0; robot < 3; ++robot) {
+    in.position = {0.5, 0.5};
+    in.target = {};
+    const Command go = step(c, nest);
+    EXPECT_EQ(state(c), "to_spiral");
+    ASSERT_TRUE(go.set_target);
+    EXPECT_EQ(go.target, kNestCentre);
+    EXPECT_TRUE(go.heading_to_nest);
+    in.position = kNestCentre;
+    advance(1);
+    const Command first = step(c, nest);
+    EXPECT_EQ(state(c), "spiralling");
+    ASSERT_TRUE(first.set_target);
+    // Robot i (1-based) first drives i gaps north.
+    EXPECT_NEAR(first.target.x, 0.0, 1e-12);
+    EXPECT_NEAR(first.target.y, (robot + 1) * config.ddsa.gap_m, 1e-12);
+    EXPECT_EQ(c.robot(robot).spiral.robots, 3);
+    EXPECT_EQ(c.robot(robot).spiral.robot_index, robot + 1);
+  }
+}
+
+TEST_F(DdsaFixture, AfterADeliveryTheRobotResumesItsSpiralWhereItPickedUp) {
+  DdsaController c(config, 3);
+  DdsaNest nest(config);
+  in.position = kNestCentre;
+  step(c, nest);
+  advance(1);
+  step(c, nest);
+  ASSERT_EQ(state(c), "spiralling");
+  // Robot 1 of 3: legs 1, 1, 2, 2, then 5 north at x = -1 gap. Put an item on that leg.
+  const double g = config.ddsa.gap_m;
+  set_food({{-g, 1.5 * g}});
+  follow(c, nest, [&] { return c.robot(robot).cpfa.holding_food; });
+  ASSERT_TRUE(c.robot(robot).cpfa.holding_food);
+  EXPECT_EQ(state(c), "returning");  // no survey in DDSA
+  const Vec2 pickup_at = in.position;
+  const Vec2 next_waypoint = c.robot(robot).spiral.waypoint();
+  EXPECT_NEAR(next_waypoint.x, -g, 1e-12);
+  EXPECT_NEAR(next_waypoint.y, 4 * g, 1e-12);
+  set_food({});
+  follow(c, nest, [&] { return !c.robot(robot).cpfa.holding_food; });
+  EXPECT_TRUE(in.in_nest);
+  EXPECT_EQ(state(c), "to_spiral");
+  follow(c, nest, [&] { return state(c) == "spiralling"; });
+  EXPECT_LE(distance(in.position, pickup_at), config.motion.target_distance_tolerance_m);
+  EXPECT_EQ(in.target, next_waypoint);
+}
+
+TEST_F(DdsaFixture, OnceTheSpiralLeavesTheArenaTheRobotFallsBackToCpfaSearch) {
+  config.arena.size_m = 1.5;  // forage square +-0.665 m: a few circuits only
+  DdsaController c(config, 3);
+  DdsaNest nest(config);
+  in.position = kNestCentre;
+  follow(c, nest, [&] { return state(c) == "fallback_searching"; });
+  EXPECT_EQ(state(c), "fallback_searching");
+  EXPECT_TRUE(c.robot(robot).spiral.finished());
+  EXPECT_FALSE(c.robot(robot).cpfa.informed);
+}
+
+TEST_F(DdsaFixture, RestartRunsTheSpiralAgainFromTheNest) {
+  config.arena.size_m = 1.5;
+  config.ddsa.after_spiral = DdsaAfterSpiral::kRestart;
+  DdsaController c(config, 3);
+  DdsaNest nest(config);
+  in.position = kNestCentre;
+  follow(c, nest, [&] { return c.robot(robot).spiral.waypoints_reached > 0; });
+  follow(c, nest, [&] { return c.robot(robot).spiral.waypoints_reached == 0; });
+  EXPECT_EQ(state(c), "to_spiral");
+  EXPECT_EQ(in.target, kNestCentre);
+  EXPECT_FALSE(c.robot(robot).spiral.finished());
+}
+
+SimConfig small_arena() {
+  SimConfig c;
+  c.swarm.algorithm = Algorithm::kDdsa;
+  c.swarm.robots = 6;
+  c.swarm.placement = Placement::kNest;
+  c.arena.size_m = 4.0;
+  c.resources.count = 12;
+  c.run.max_time_s = 4000.0;
+  return c;
+}
+
+TEST(DdsaScenario, CollectsEveryResourceOfASmallArenaWithEitherFallback) {
+  for (DdsaAfterSpiral after : {DdsaAfterSpiral::kCpfa, DdsaAfterSpiral::kRestart})
+    for (std::int64_t seed : {1, 2, 3}) {
+      SimConfig c = small_arena();
+      c.ddsa.after_spiral = after;
+      c.run.seed = seed;
+      const RunResult r = simulate(c);
+      EXPECT_EQ(r.collected, 12) << seed;
+      EXPECT_TRUE(r.completion_s.has_value()) << seed;
+    }
+}
+
+TEST(DdsaScenario, SameSeedSameRunDifferentSeedDifferentRun) {
+  SimConfig c = small_arena();
+  const std::string a = run_result_json(c, simulate(c));
+  EXPECT_EQ(run_result_json(c, simulate(c)), a);
+  c.run.seed = 2;
+  EXPECT_NE(run_result_json(c, simulate(c)), a);
+}
+
+}  // namespace
+}  // namespace sf
