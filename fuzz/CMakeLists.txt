@@ -13,7 +13,7 @@ foreach(library sf_spatial sf_world sf_motion sf_clustering sf_controllers sf_si
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${sf_fuzz_sanitizers})
 endforeach()
 
-set(sf_fuzz_targets config sweep override time_spec reference_csv recording)
+set(sf_fuzz_targets config sweep evolve override time_spec reference_csv recording)
 foreach(name ${sf_fuzz_targets})
   add_executable(sf_fuzz_${name} ${name}_fuzz.cpp)
   target_link_libraries(sf_fuzz_${name} PRIVATE sf_experiment sf_viewer sf_sim)

@@ -4,7 +4,7 @@
 # with the repository's experiment, sweep and reference files. Fails on any crash, leak,
 # sanitizer report, timeout (> 10 s per input) or out-of-memory (> 2 GB).
 #   scripts/fuzz.sh [-b BUILD_DIR] [-t SECONDS] [TARGET...]
-#   targets: config sweep override time_spec reference_csv recording (default: all)
+#   targets: config sweep evolve override time_spec reference_csv recording (default: all)
 # A longer run (docs/robustness.md): scripts/fuzz.sh -t 3600; the corpus in
 # BUILD_DIR/fuzz-corpus/ grows across runs. A finding is written to
 # BUILD_DIR/fuzz-artifacts/TARGET/; fix it, then copy it to fuzz/regressions/TARGET/.
@@ -21,7 +21,7 @@ while getopts "b:t:" option; do
 done
 shift $((OPTIND - 1))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config sweep override time_spec reference_csv recording)
+[ ${#targets[@]} -gt 0 ] || targets=(config sweep evolve override time_spec reference_csv recording)
 compiler=$(command -v clang++ || command -v clang++-14) ||
   { echo "fuzz: clang++ not found (Debian: apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
 
@@ -38,6 +38,7 @@ seed() {
   case $1 in
     config) cp "$root"/experiments/*/*.toml "$root"/tests/bad_inputs/exp/*.toml "$dir/" ;;
     sweep) cp "$root"/experiments/*/*.toml "$root"/tests/bad_inputs/sweep/*.toml "$dir/" ;;
+    evolve) cp "$root"/experiments/*/*.toml "$root"/tests/bad_inputs/evolve/*.toml "$dir/" ;;
     override)  # the --set values of the bad-input corpus, one per line, plus valid ones
       grep -oE -- "--set [^ |]+" "$root/tests/bad_inputs/cases.txt" | sed 's/^--set //' \
         > "$dir/from_cases"
@@ -72,7 +73,7 @@ for target in "${targets[@]}"; do
   artifacts=$build/fuzz-artifacts/$target/
   mkdir -p "$artifacts"
   dict=()
-  [[ $target == config || $target == sweep ]] && dict=(-dict="$root/fuzz/toml.dict")
+  [[ $target == config || $target == sweep || $target == evolve ]] && dict=(-dict="$root/fuzz/toml.dict")
   log=$build/fuzz-logs/$target.log
   if "$build/fuzz/sf_fuzz_$target" "${dict[@]}" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts" \

@@ -15,44 +15,13 @@
 #include "experiment/evolve_store.h"
 #include "experiment/mpi_farm.h"
 #include "experiment/run_command.h"
+#include "experiment/stop_signals.h"
 #include "experiment/store_sqlite.h"
 
 namespace sf {
 
 namespace {
 
-std::atomic<bool> g_stop_requested{false};
-std::atomic<int> g_stop_signal{0};
-
-void on_stop_signal(int signal_number) {
-  g_stop_signal.store(signal_number);
-  g_stop_requested.store(true);
-}
-
-/// SIGINT/SIGTERM stop after the trials in flight; a second signal kills (SA_RESETHAND).
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_requested = false;
-    g_stop_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 /// A trial's simulation threw: the generation cannot be completed.
 class TrialError : public std::runtime_error {
@@ -132,7 +101,7 @@ std::optional<std::vector<std::vector<TrialResult>>> evaluate(
   std::vector<std::vector<TrialResult>> results(genomes.size(),
                                                 std::vector<TrialResult>(seeds.size()));
   RoundCallbacks callbacks;
-  callbacks.stop = &g_stop_requested;
+  callbacks.stop = &StopSignals::requested();
   callbacks.on_output = [&](TaskOutput&& output) {
     const std::int64_t genome = output.task / trials, trial = output.task % trials;
     if (!output.error.empty())
@@ -230,12 +199,12 @@ int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& optio
                first, spec.generations - 1, spec.generations, runner.describe(), p.store->path());
   StopSignals signals;
   for (std::int64_t generation = first; generation < spec.generations; ++generation) {
-    if (g_stop_requested || !run_generation(runner, p, generation, options.quiet)) {
+    if (StopSignals::requested() || !run_generation(runner, p, generation, options.quiet)) {
       fmt::print(stderr,
                  "{}: interrupted in generation {}; generations 0..{} are kept in {}: run the "
                  "same command to resume\n",
                  spec.name, generation, generation - 1, p.store->path());
-      return 128 + (g_stop_signal.load() != 0 ? g_stop_signal.load() : SIGINT);
+      return 128 + (StopSignals::signal_number() != 0 ? StopSignals::signal_number() : SIGINT);
     }
   }
   if (!p.last) return 0;

@@ -15,6 +15,7 @@
 #include "experiment/mpi_sweep.h"
 #include "experiment/progress.h"
 #include "experiment/runner.h"
+#include "experiment/stop_signals.h"
 #include "experiment/store.h"
 #include "experiment/sweep.h"
 #include "sim/simulation.h"
@@ -22,41 +23,6 @@
 namespace sf {
 
 namespace {
-
-// Set from the signal handler; lock-free atomics are async-signal-safe.
-std::atomic<bool> g_stop_requested{false};
-std::atomic<int> g_stop_signal{0};
-
-void on_stop_signal(int signal_number) {
-  g_stop_signal.store(signal_number);
-  g_stop_requested.store(true);
-}
-
-/// SIGINT/SIGTERM stop the sweep gracefully while alive; the handler resets itself
-/// (SA_RESETHAND), so a second Ctrl-C kills the process at once.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_requested = false;
-    g_stop_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 /// Everything checked and opened before the first run starts.
 struct PreparedSweep {
@@ -139,12 +105,12 @@ int summarize(const PreparedSweep& p, const Progress& progress, const RunnerStat
               int jobs) {
   const auto& name = p.spec.name;
   const std::int64_t total = p.spec.run_count();
-  if (stats.stopped && g_stop_signal != 0) {
+  if (stats.stopped && StopSignals::signal_number() != 0) {
     fmt::print(stderr,
                "{}: interrupted; {}/{} runs done in {}, {} left: run the same command to "
                "resume\n",
                name, progress.done(), total, p.store->path(), total - progress.done());
-    return 128 + g_stop_signal.load();
+    return 128 + StopSignals::signal_number();
   }
   fmt::print(stderr,
              "{}: {}/{} runs done ({} now, {} failed) in {:.1f} s, {:.2f} runs/s on {} "
@@ -185,7 +151,7 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
     progress.refresh();
   };
   auto on_idle = [&] {
-    if (g_stop_requested && !announced_stop) {
+    if (StopSignals::requested() && !announced_stop) {
       progress.message(
           fmt::format("{}: stopping: finishing the runs in flight (again to abort "
                       "at once; finished runs are kept)",
@@ -194,7 +160,7 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
     }
     progress.refresh();
   };
-  const RunnerOptions runner{jobs, &g_stop_requested,
+  const RunnerOptions runner{jobs, &StopSignals::requested(),
                              [](const SimConfig& config) { return simulate(config); }};
   RunnerStats stats;
   try {
