@@ -4,10 +4,12 @@
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
 BUILD_TSAN ?= build-tsan
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build test test-unit test-asan test-tsan demo bench bench-fidelity format format-check clean
+.PHONY: all deps configure build test test-unit test-asan test-tsan fuzz demo bench bench-fidelity format format-check clean
 
 all: build
 
@@ -25,19 +27,40 @@ build: configure
 test-unit: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Sanitizer builds of the unit tests (ASan+UBSan; TSan for the threaded runner).
+# Sanitizer builds (docs/robustness.md). Any report fails the target: ASan/UBSan/TSan halt
+# with a non-zero status, and the CLI tests reject any sanitizer text on stderr.
+SAN_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSF_BUILD_BENCH=OFF $(CMAKE_ARGS)
+ASAN_ENV  = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1 \
+            LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
+            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+TSAN_ENV  = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+
+# ASan+UBSan: every unit test, the bad-input corpus and the crash-safety test.
 test-asan: deps
-	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSF_SANITIZE=ON -DSF_BUILD_BENCH=OFF
+	cmake -S . -B $(BUILD_ASAN) $(SAN_CMAKE) -DSF_SANITIZE=ON
 	cmake --build $(BUILD_ASAN) -j $(JOBS) --target sf_tests swarmforage
-	cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) -L unit
+	cd $(BUILD_ASAN) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L 'unit|robustness'
 
+# TSan: the threaded tests (label threads, their own small binary) and a threaded sweep and
+# bench-fidelity through the command line.
 test-tsan: deps
-	cmake -S . -B $(BUILD_TSAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSF_TSAN=ON -DSF_BUILD_BENCH=OFF
-	cmake --build $(BUILD_TSAN) -j $(JOBS) --target sf_tests swarmforage
-	cd $(BUILD_TSAN) && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -j $(JOBS) -L threads
+	cmake -S . -B $(BUILD_TSAN) $(SAN_CMAKE) -DSF_TSAN=ON
+	cmake --build $(BUILD_TSAN) -j $(JOBS) --target sf_threads_tests swarmforage
+	cd $(BUILD_TSAN) && $(TSAN_ENV) ctest --output-on-failure -j $(JOBS) -L threads
+	@dir=$$(mktemp -d) && trap 'rm -rf "$$dir"' EXIT && \
+	  $(TSAN_ENV) $(BUILD_TSAN)/swarmforage sweep tests/bad_inputs/sweep/good.toml \
+	    --db "$$dir/tsan.sqlite" --jobs 2 --replicates 6 --quiet && \
+	  printf '1, 3000.0\n2, 3500.0\n3, 4100.0\n' > "$$dir/reference.csv" && \
+	  $(TSAN_ENV) $(BUILD_TSAN)/swarmforage bench-fidelity --reference "$$dir/reference.csv" \
+	    --runs 4 --jobs 2 > /dev/null && \
+	  echo "tsan: threaded sweep and bench-fidelity clean"
 
-test: test-unit
+# libFuzzer targets (clang): FUZZ_SECONDS per target (default 60); a long run:
+# make fuzz FUZZ_SECONDS=3600.
+fuzz: deps
+	scripts/fuzz.sh -b $(BUILD_FUZZ) -t $(FUZZ_SECONDS)
+
+test: test-unit test-asan test-tsan
 
 demo: build
 	scripts/demo.sh
@@ -55,4 +78,4 @@ format-check:
 	git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_TSAN) $(BUILD_FUZZ)

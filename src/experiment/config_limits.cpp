@@ -12,8 +12,8 @@ namespace sf {
 
 namespace {
 
-constexpr double kBytesPerRobot = 1024.0;     // measured: ~0.4 KB (CPFA) to ~1.5 KB (ARPC)
-constexpr double kBytesPerResource = 64.0;    // measured: ~65 B
+constexpr double kBytesPerRobot = 1024.0;      // measured: ~0.4 KB (CPFA) to ~1.5 KB (ARPC)
+constexpr double kBytesPerResource = 64.0;     // measured: ~65 B
 constexpr double kBytesPerMemoryPoint = 16.0;  // one Vec2
 constexpr double kBytesPerGpfaCell = 8.0;      // visit count + stamp
 
@@ -38,7 +38,8 @@ double robot_ticks(const SimConfig& c) {
 
 double estimated_run_memory_bytes(const SimConfig& c) {
   const auto robots = static_cast<double>(c.swarm.robots);
-  double bytes = robots * kBytesPerRobot + static_cast<double>(c.resources.count) * kBytesPerResource;
+  double bytes =
+      robots * kBytesPerRobot + static_cast<double>(c.resources.count) * kBytesPerResource;
   if (c.swarm.algorithm == Algorithm::kArpc && !arpc_params_problem(c.arpc)) {
     const ArpcSettings settings = resolve_arpc_settings(c);
     if (settings.bounded_memory)

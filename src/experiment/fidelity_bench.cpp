@@ -72,13 +72,15 @@ std::vector<double> parse_reference_times(std::istream& in, const std::string& n
     // as 12 and "nan" as NaN, which breaks the rank statistics).
     const auto first = time.find_first_not_of(" \t\r");
     const auto last = time.find_last_not_of(" \t\r");
-    const std::string_view text =
-        first == std::string::npos ? std::string_view() : std::string_view(time).substr(first, last - first + 1);
+    const std::string_view text = first == std::string::npos
+                                      ? std::string_view()
+                                      : std::string_view(time).substr(first, last - first + 1);
     double value = 0.0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
         !std::isfinite(value) || value < 0.0)
-      throw ConfigError(fmt::format("{}:{}: time_s '{}' is not a number >= 0", name, line_number, time));
+      throw ConfigError(
+          fmt::format("{}:{}: time_s '{}' is not a number >= 0", name, line_number, time));
     times.push_back(value);
   }
   if (times.empty()) throw ConfigError(fmt::format("{}: no measurements found", name));

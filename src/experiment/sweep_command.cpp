@@ -1,13 +1,12 @@
 #include "experiment/sweep_command.h"
 
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
-#include <cstring>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -43,8 +42,9 @@ void check_db_target(const std::string& db) {
     throw ConfigError(fmt::format(
         "{}: not an SQLite database; refusing to write into it (choose another --db)", db));
   if (access(db.c_str(), W_OK) != 0)
-    throw ConfigError(fmt::format("{}: the store is read-only ({}); make it writable or choose "
-                                  "another --db", db, std::strerror(errno)));
+    throw ConfigError(
+        fmt::format("{}: the store is read-only ({}); make it writable or choose another --db", db,
+                    std::strerror(errno)));
 }
 
 /// The stored sweep with the same hash, a new sweep in an empty store (or with --force-new-sweep);
@@ -80,8 +80,8 @@ std::vector<std::int64_t> pending_runs(std::int64_t total, const std::vector<std
 PreparedSweep prepare(const SweepOptions& options) {
   constexpr int kMaxJobs = 1024;  // more threads than this only exhausts the process limits
   if (options.jobs < 0 || options.jobs > kMaxJobs)
-    throw ConfigError(fmt::format("--jobs {}: expected 0 (all cores) to {} threads", options.jobs,
-                                  kMaxJobs));
+    throw ConfigError(
+        fmt::format("--jobs {}: expected 0 (all cores) to {} threads", options.jobs, kMaxJobs));
   if (options.db.empty()) throw ConfigError("sweep: --db FILE is required");
   PreparedSweep p;
   p.spec = load_sweep_file(options.file, {options.sets, options.replicates});

@@ -87,7 +87,8 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
     const std::string origin = origin_of(file, element);
     const ConfigValue value = scalar_value(element, origin, key, " inside an axis list");
     set_config_value(scratch, key, value, origin);  // type and range check
-    const std::vector<ConfigEntry> entries = config_entries(scratch);  // outlives `entry`
+    // `entries` must outlive `entry` (a reference into a temporary dangled here).
+    const std::vector<ConfigEntry> entries = config_entries(scratch);
     const ConfigEntry& entry = entry_for(entries, key);
     if (std::find(axis.texts.begin(), axis.texts.end(), entry.text) != axis.texts.end())
       throw ConfigError(
