@@ -29,7 +29,9 @@ test-unit: build
 
 # Sanitizer builds (docs/robustness.md). Any report fails the target: ASan/UBSan/TSan halt
 # with a non-zero status, and the CLI tests reject any sanitizer text on stderr.
-SAN_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSF_BUILD_BENCH=OFF $(CMAKE_ARGS)
+# -O1 -g1: half the compile time of -O2 -g (gtest-heavy files under ASan), line numbers kept.
+SAN_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+            -DSF_BUILD_BENCH=OFF $(CMAKE_ARGS)
 ASAN_ENV  = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1 \
             LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \
             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -39,7 +41,7 @@ TSAN_ENV  = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
 test-asan: deps
 	cmake -S . -B $(BUILD_ASAN) $(SAN_CMAKE) -DSF_SANITIZE=ON
 	cmake --build $(BUILD_ASAN) -j $(JOBS) --target sf_tests swarmforage
-	cd $(BUILD_ASAN) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L 'unit|robustness' -E 'cli.crash_safety'
+	cd $(BUILD_ASAN) && $(ASAN_ENV) ctest --output-on-failure -j $(JOBS) -L 'unit|robustness'
 
 # TSan: the threaded tests (label threads, their own small binary) and a threaded sweep and
 # bench-fidelity through the command line.
@@ -60,9 +62,7 @@ test-tsan: deps
 fuzz: deps
 	scripts/fuzz.sh -b $(BUILD_FUZZ) -t $(FUZZ_SECONDS)
 
-# crash_safety runs in test-unit only: its kill timing assumes the Release binary's speed.
-# test-tsan is run on its own (make test-tsan) until it has been timed in CI.
-test: test-unit test-asan
+test: test-unit test-asan test-tsan
 
 demo: build
 	scripts/demo.sh

@@ -1,10 +1,10 @@
 #!/bin/bash
 # Crash safety of the result store (complements sweep_kill.sh, which kills once at 20 %):
-#  1. kill -9 one sweep again and again at pseudo-random moments (delays from a fixed-seed
-#     LCG, so the schedule is the same on every run; where each kill lands still depends on
-#     the machine), resuming each time: after every kill the store passes integrity_check and
-#     holds one sweep row and whole runs only; the finished store equals an uninterrupted one
-#     (apart from wall_s).
+#  1. kill -9 one sweep again and again at pseudo-random points (run counts and delays from
+#     a fixed-seed LCG, so the schedule is the same on every run and on any machine speed),
+#     resuming each time: after every kill the store passes integrity_check and holds one
+#     sweep row and whole runs only; the finished store equals an uninterrupted one (apart
+#     from wall_s).
 #  2. disk full (a file-size limit, and a tiny tmpfs when this user may mount one): the sweep
 #     stops with one clear line naming the store, the finished runs stay intact and the
 #     sweep resumes to the same result once there is space.
@@ -102,37 +102,55 @@ same_as_reference() {
   { cat reference.log; fail "reference sweep"; }
 [ "$(check_store reference.sqlite)" = "$total" ] || fail "reference store incomplete"
 
-# --- 1. repeated kill -9 at pseudo-random moments --------------------------------------------
-lcg=20251  # fixed seed: the same delays on every run of this test
-next_delay_ms() {  # 20 .. 619 ms
+# --- 1. repeated kill -9 at pseudo-random points -----------------------------------------------
+# The points come from a fixed-seed LCG, not the clock: kill k waits until the store holds a
+# pseudo-random number of runs (the first kill: none, so it hits start-up and the creation of
+# the store), then a pseudo-random 0-39 ms more, so it lands anywhere within a run or a commit.
+lcg=20251
+next_random() {
   lcg=$(( (lcg * 1103515245 + 12345) % 2147483648 ))
-  delay_ms=$(( 20 + (lcg / 65536) % 600 ))
+  random=$(( lcg / 65536 ))
+}
+stored_runs() {  # runs in the store; 0 while it does not exist or cannot be read yet
+  local count
+  [ -s "$1" ] && count=$(sqlite3 -readonly "$1" "SELECT COUNT(*) FROM runs" 2> /dev/null) &&
+    echo "${count:-0}" || echo 0
 }
 kills=0 landed=0 previous=0 schedule=""
 for attempt in 1 2 3 4 5 6 7 8; do
-  next_delay_ms
+  target=0
+  if [ "$attempt" -gt 1 ]; then
+    next_random
+    target=$(( previous + 1 + random % (total / 4) ))
+    [ "$target" -lt "$total" ] || target=$((total - 1))
+  fi
+  next_random
+  extra_ms=$(( random % 40 ))
   "$bin" sweep crash.toml --db killed.sqlite --jobs 2 --quiet 2> "attempt$attempt.log" &
   pid=$!
-  sleep "$(printf '0.%03d' "$delay_ms")"
+  while kill -0 "$pid" 2> /dev/null && [ "$(stored_runs killed.sqlite)" -lt "$target" ]; do
+    sleep 0.02
+  done
+  sleep "$(printf '0.%03d' "$extra_ms")"
   if kill -9 "$pid" 2> /dev/null; then
     wait "$pid" 2> /dev/null && fail "attempt $attempt: sweep survived kill -9"
     kills=$((kills + 1))
   else
     wait "$pid" || { cat "attempt$attempt.log"; fail "attempt $attempt: sweep failed"; }
   fi
-  done_runs=$(check_store killed.sqlite) || fail "after kill $attempt (${delay_ms} ms): $done_runs"
+  done_runs=$(check_store killed.sqlite) || fail "after kill $attempt (target $target): $done_runs"
   [ "$done_runs" -ge "$previous" ] || fail "kill $attempt lost runs ($previous -> $done_runs)"
   [ "$done_runs" -gt "$previous" ] && [ "$done_runs" -lt "$total" ] && landed=$((landed + 1))
-  schedule+=" ${delay_ms}ms:$done_runs"
+  schedule+=" $target+${extra_ms}ms:$done_runs"
   previous=$done_runs
-  [ "$done_runs" = "$total" ] && break
+  [ "$done_runs" -lt $((total - 1)) ] || break
 done
-echo "kills at (delay:runs stored)$schedule"
+echo "kills at (target runs + delay: runs stored)$schedule"
 "$bin" sweep crash.toml --db killed.sqlite --jobs 2 --quiet 2> resumed.log ||
   { cat resumed.log; fail "final resume"; }
 [ "$(check_store killed.sqlite)" = "$total" ] || fail "resumed store incomplete"
 same_as_reference killed.sqlite "after $kills kills"
-[ "$landed" -ge 2 ] || fail "only $landed of $kills kills landed mid-sweep; the machine is too fast or slow for the delays"
+[ "$landed" -ge 3 ] || fail "only $landed of $kills kills landed mid-sweep"
 echo "ok: $kills kills ($landed mid-sweep), resumed store identical to the uninterrupted one"
 
 # --- 2. disk full ------------------------------------------------------------------------------
