@@ -31,6 +31,11 @@ if(SF_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+if(SF_SANITIZE OR SF_TSAN)
+  # assert() stays on under the sanitizers, whatever the build type: -UNDEBUG comes after the
+  # build type's -DNDEBUG on the compile line.
+  add_compile_options(-UNDEBUG)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)

@@ -30,7 +30,9 @@ test-unit: build
 # Sanitizer builds (docs/robustness.md). Any report fails the target: ASan/UBSan/TSan halt
 # with a non-zero status, and the CLI tests reject any sanitizer text on stderr.
 # -O1 -g1: half the compile time of -O2 -g (gtest-heavy files under ASan), line numbers kept.
-SAN_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+# No -DNDEBUG: assert() invariant checks run under the sanitizers (CMakeLists.txt also adds
+# -UNDEBUG to SF_SANITIZE / SF_TSAN builds, whatever the build type).
+SAN_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
             -DSF_BUILD_BENCH=OFF $(CMAKE_ARGS)
 ASAN_ENV  = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1 \
             LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0 \

@@ -30,8 +30,10 @@ void BM_SimRobotTicks(benchmark::State& state) {
 }
 BENCHMARK(BM_SimRobotTicks)->Arg(16)->Arg(256)->Arg(4096)->Unit(benchmark::kMillisecond);
 
-/// One whole paper-setup CPFA run (14 x 14 m, 16 robots, 48 random, until all delivered),
-/// cycling through seeds so the mean covers the spread of run lengths.
+/// One whole paper-setup run (14 x 14 m, 16 robots, 48 random, until all delivered) per
+/// iteration, seeds 1..100, so the mean covers the spread of run lengths (their spread is
+/// +-25 %: fewer seeds make the mean move with any change of trajectories).
+/// sim_s_per_s (simulated seconds per CPU second) does not depend on the run lengths.
 void BM_SimPaperRun(benchmark::State& state) {
   SimConfig c;
   c.swarm.algorithm = static_cast<Algorithm>(state.range(0));
@@ -44,8 +46,15 @@ void BM_SimPaperRun(benchmark::State& state) {
   }
   state.counters["sim_s_per_run"] =
       benchmark::Counter(sim_s / static_cast<double>(state.iterations()));
+  state.counters["sim_s_per_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SimPaperRun)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Iterations(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimPaperRun)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sf

@@ -30,8 +30,16 @@ struct TickClock {
   std::int64_t tick = 0;
   double time_s = 0.0;
   std::int64_t ticks_per_second = 16;
-  /// CPFA's half-second gate: tick mod (tps/2) == 0.
-  bool decision_tick() const { return tick % (ticks_per_second / 2) == 0; }
+  bool half_second = true;  ///< tick mod (tps/2) == 0, computed once per tick
+
+  /// The clock at `tick` (time = tick / tps).
+  static TickClock at(std::int64_t tick, std::int64_t ticks_per_second) {
+    return {tick, static_cast<double>(tick) / static_cast<double>(ticks_per_second),
+            ticks_per_second, tick % (ticks_per_second / 2) == 0};
+  }
+  /// CPFA's half-second gate. Read by every robot every tick, hence precomputed: an integer
+  /// division per robot-tick was a few percent of a run.
+  bool decision_tick() const { return half_second; }
 };
 
 /// Ground-truth resource sensing, as CPFA-ARGoS scans its global food list.
@@ -42,7 +50,8 @@ class ResourceSensor {
   std::int32_t first_within(Vec2 p, double radius_m) const {
     std::int32_t best = -1;
     grid_.for_each_within(p, radius_m, [&](std::uint32_t index) {
-      if (best < 0 || static_cast<std::int32_t>(index) < best) best = static_cast<std::int32_t>(index);
+      if (best < 0 || static_cast<std::int32_t>(index) < best)
+        best = static_cast<std::int32_t>(index);
     });
     return best;
   }
@@ -69,7 +78,7 @@ struct Perception {
 };
 
 struct Command {
-  bool stop = false;        ///< cancel the running motion primitive (applied before set_target)
+  bool stop = false;  ///< cancel the running motion primitive (applied before set_target)
   bool set_target = false;
   Vec2 target;
   bool heading_to_nest = false;  ///< nest tolerances, no destination noise

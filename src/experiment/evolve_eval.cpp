@@ -61,13 +61,8 @@ std::vector<std::int64_t> trial_seeds(const EvolveSpec& spec, std::int64_t gener
 
 SimConfig genome_config(const EvolveSpec& spec, const Genome& genome, std::int64_t seed) {
   SimConfig config = spec.base;
-  for (std::size_t g = 0; g < spec.genes.size(); ++g) {
-    const Gene& gene = spec.genes[g];
-    const ConfigValue value = gene.integer
-                                  ? ConfigValue{static_cast<std::int64_t>(std::llround(genome[g]))}
-                                  : ConfigValue{genome[g]};
-    set_config_value(config, gene.key, value, gene.origin);
-  }
+  for (std::size_t g = 0; g < spec.genes.size(); ++g)
+    set_gene_value(config, spec.genes[g], genome[g]);
   config.run.seed = seed;
   return config;
 }
@@ -92,9 +87,8 @@ std::string genome_toml(const EvolveSpec& spec, const Genome& genome,
     for (std::size_t g = 0; g < spec.genes.size(); ++g) {
       const Gene& gene = spec.genes[g];
       if (gene.key.compare(0, section.size() + 1, section + ".") != 0) continue;
-      const std::string value =
-          gene.integer ? std::to_string(std::llround(genome[g])) : format_real(genome[g]);
-      text += fmt::format("{} = {}\n", gene.key.substr(section.size() + 1), value);
+      text += fmt::format("{} = {}\n", gene.key.substr(section.size() + 1),
+                          gene_value_text(gene, genome[g]));
     }
   }
   return text;

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/hash.h"
+#include "experiment/evolve_limits.h"
 
 namespace sf {
 
@@ -252,7 +253,8 @@ void apply_overrides(EvolveSpec& spec, const EvolveOverrides& o) {
   if (o.seed) spec.seed = checked_override("--seed", *o.seed, 0, INT64_MAX);
 }
 
-/// Cross-key checks, then validate_config with every gene at its min and at its max.
+/// Cross-key checks, then validate_config with every gene at its min and at its max, then
+/// the limits on the largest genome and on the whole evolution.
 void check_spec(const EvolveSpec& spec) {
   if (spec.genes.empty())
     throw ConfigError(
@@ -267,17 +269,24 @@ void check_spec(const EvolveSpec& spec) {
   for (const auto& gene : spec.genes)
     for (const double value : {gene.min, gene.max}) {
       SimConfig config = spec.base;
-      const ConfigValue v = gene.integer
-                                ? ConfigValue{static_cast<std::int64_t>(std::llround(value))}
-                                : ConfigValue{value};
-      set_config_value(config, gene.key, v, gene.origin);
-      const std::string text =
-          gene.integer ? std::to_string(std::llround(value)) : format_real(value);
-      validate_config(config, fmt::format("{}: gene '{}' = {}", gene.origin, gene.key, text));
+      set_gene_value(config, gene, value);
+      validate_config(config, fmt::format("{}: gene '{}' = {}", gene.origin, gene.key,
+                                          gene_value_text(gene, value)));
     }
+  check_evolve_limits(spec);
 }
 
 }  // namespace
+
+void set_gene_value(SimConfig& config, const Gene& gene, double value) {
+  const ConfigValue v = gene.integer ? ConfigValue{static_cast<std::int64_t>(std::llround(value))}
+                                     : ConfigValue{value};
+  set_config_value(config, gene.key, v, gene.origin);
+}
+
+std::string gene_value_text(const Gene& gene, double value) {
+  return gene.integer ? std::to_string(std::llround(value)) : format_real(value);
+}
 
 EvolveSpec parse_evolve_text(std::string_view text, std::string_view file_path,
                              const EvolveOverrides& overrides) {

@@ -70,8 +70,14 @@ struct EvolveOverrides {
   std::optional<std::int64_t> seed;
 };
 
+/// Sets the gene's key in `config` to `value` (rounded to a whole number for integer keys).
+void set_gene_value(SimConfig& config, const Gene& gene, double value);
+/// `value` as the gene's key takes it: "12" for integer keys, else format_real.
+std::string gene_value_text(const Gene& gene, double value);
+
 /// Parses an evolve file's text; throws ConfigError ("file:line: ...") on any problem,
-/// including a base configuration that fails validate_config at any gene's bounds.
+/// including a base configuration that fails validate_config at any gene's bounds and an
+/// evolution over the limits of evolve_limits.h.
 EvolveSpec parse_evolve_text(std::string_view text, std::string_view file_path,
                              const EvolveOverrides& overrides = {});
 EvolveSpec load_evolve_file(const std::string& path, const EvolveOverrides& overrides = {});

@@ -13,13 +13,7 @@ namespace {
 constexpr double kCeilEpsilon = 1e-9;
 
 WheelCommand speeds_of(Primitive p, const MoverConstants& c) {
-  switch (p) {
-    case Primitive::kForward: return {c.forward_speed_mps, c.forward_speed_mps};
-    case Primitive::kTurnLeft: return {-c.rotation_speed_mps, c.rotation_speed_mps};
-    case Primitive::kTurnRight: return {c.rotation_speed_mps, -c.rotation_speed_mps};
-    case Primitive::kStop: break;
-  }
-  return {};
+  return c.speeds[static_cast<int>(p)];
 }
 
 void push(MoverState& m, PlannedPrimitive p) {
@@ -57,7 +51,8 @@ bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vecto
   if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0) return false;
   // Cheap cone test first (most obstacles are beside or behind); the angle only when it fires.
   if (c.avoid_half_cone_deg < 90.0 &&
-      !(obstacle_vector.x > 0.0 && obstacle_vector.norm() * c.cos_avoid_half_cone <= obstacle_vector.x))
+      !(obstacle_vector.x > 0.0 &&
+        obstacle_vector.norm() * c.cos_avoid_half_cone <= obstacle_vector.x))
     return false;
   const double bearing_deg = rad_to_deg(obstacle_vector.angle());
   if (std::abs(bearing_deg) > c.avoid_half_cone_deg) return false;
@@ -83,6 +78,11 @@ MoverConstants make_mover_constants(const MotionParams& params, double ticks_per
   c.cos_avoid_half_cone = std::cos(deg_to_rad(params.avoidance_half_cone_deg));
   c.avoidance_step_m = params.avoidance_step_m;
   c.forage_half_m = forage_half_m;
+  const double forward = c.forward_speed_mps, rotation = c.rotation_speed_mps;
+  c.speeds[static_cast<int>(Primitive::kStop)] = {};
+  c.speeds[static_cast<int>(Primitive::kForward)] = {forward, forward};
+  c.speeds[static_cast<int>(Primitive::kTurnLeft)] = {-rotation, rotation};
+  c.speeds[static_cast<int>(Primitive::kTurnRight)] = {rotation, -rotation};
   c.params = &params;
   return c;
 }
@@ -90,13 +90,14 @@ MoverConstants make_mover_constants(const MotionParams& params, double ticks_per
 std::int32_t forward_ticks(const MoverConstants& c, double distance_m) {
   const double cm = 100.0 * distance_m;
   const double speed_cm_per_s = 100.0 * c.forward_speed_mps;
-  return static_cast<std::int32_t>(std::ceil(c.ticks_per_second * cm / speed_cm_per_s - kCeilEpsilon));
+  return static_cast<std::int32_t>(
+      std::ceil(c.ticks_per_second * cm / speed_cm_per_s - kCeilEpsilon));
 }
 
 std::int32_t turn_ticks(const MoverConstants& c, double angle_deg) {
   const double speed_cm_per_s = 100.0 * c.rotation_speed_mps;
-  return static_cast<std::int32_t>(
-      std::ceil(c.ticks_per_second * c.turn_cm_per_deg * angle_deg / speed_cm_per_s - kCeilEpsilon));
+  return static_cast<std::int32_t>(std::ceil(
+      c.ticks_per_second * c.turn_cm_per_deg * angle_deg / speed_cm_per_s - kCeilEpsilon));
 }
 
 bool mover_is_idle(const MoverState& m) {
@@ -128,8 +129,8 @@ void mover_stop(MoverState& m) {
   m.pending_pop = false;
 }
 
-void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
-                Vec2 obstacle_vector) {
+void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                        Vec2 obstacle_vector) {
   const MotionParams& p = *c.params;
   if (avoid_collision(m, c, obstacle_vector)) {
     m.ticks_left--;  // the turn runs from this tick on

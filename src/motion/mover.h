@@ -45,6 +45,7 @@ struct MoverConstants {
   double avoid_half_cone_deg = 37.5;
   double avoidance_step_m = 0.08;
   double forage_half_m = 0.0;
+  WheelCommand speeds[4];  ///< wheel speeds of each Primitive, by its value
   const MotionParams* params = nullptr;
 };
 MoverConstants make_mover_constants(const MotionParams& params, double ticks_per_second,
@@ -56,10 +57,22 @@ void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool 
                       Vec2 position, Rng& noise_rng);
 /// Stop(): cancels the running primitive and the queue.
 void mover_stop(MoverState& m);
+/// mover_step for every tick but the common one (handled inline below).
+void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                        Vec2 obstacle_vector);
 /// One tick of Move(): collision avoidance from the proximity vector (robot frame), then the
 /// running primitive or the planner. Writes m.command.
-void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
-                Vec2 obstacle_vector);
+inline void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                       Vec2 obstacle_vector) {
+  // Most ticks: nothing in sight and a primitive still running.
+  if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0 && m.current != Primitive::kStop &&
+      m.ticks_left > 0) {
+    --m.ticks_left;
+    m.command = c.speeds[static_cast<int>(m.current)];
+    return;
+  }
+  mover_step_general(m, c, position, heading_rad, obstacle_vector);
+}
 
 /// Ticks a primitive runs for, before its expiry tick (reference rounding).
 std::int32_t forward_ticks(const MoverConstants& c, double distance_m);

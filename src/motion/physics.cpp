@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "core/angle.h"
@@ -10,35 +11,59 @@ namespace sf {
 
 namespace {
 
-constexpr int kProximitySensors = 24;
-constexpr int kSensorWindow = 3;  // sensors each side of the one nearest the bearing
+constexpr int kSensors = ProximityRing::kSensors;
+constexpr double kSensorSpacing_deg = 360.0 / kSensors;
+constexpr double kFirstSensor_deg = 0.5 * kSensorSpacing_deg;
+constexpr double kSensorsPerRad = kSensors / kTwoPi;
+// The foot-bot IR model: reading 1 up to kSaturation_m, then scale / (d + offset).
+constexpr double kSaturation_m = 0.00989;
+constexpr double kReadingScale = 0.0100527;
+constexpr double kReadingOffset_m = 0.000163;
+// Slack added to every tabulated window: the bearing approximation's error (0.25 deg) and more.
+constexpr double kWindowMargin_deg = 0.5;
 
 /// atan2 within 0.004 rad (0.25 deg): enough to pick the sensor window, which has degrees of
 /// slack, at a fraction of libm's cost. Pure arithmetic, so deterministic.
 double approximate_atan2(double y, double x) {
+  // Arithmetic on 0/1 flags rather than selects, which GCC compiles to branches (and the
+  // octant of a neighbour is unpredictable).
   const double ax = std::abs(x), ay = std::abs(y);
-  if (ax == 0.0 && ay == 0.0) return 0.0;
-  const bool steep = ay > ax;
-  const double r = steep ? ax / ay : ay / ax;  // in [0, 1]
+  const double big = std::max(ax, ay), small = std::min(ax, ay);
+  const double r = small / std::max(big, 1e-300);  // in [0, 1]; 0 for the origin
   double a = r * (kPi / 4.0 + 0.273 * (1.0 - r));
-  if (steep) a = kPi / 2.0 - a;
-  if (x < 0.0) a = kPi - a;
-  return y < 0.0 ? -a : a;
+  a += static_cast<double>(ay > ax) * (kPi / 2.0 - 2.0 * a);
+  a += static_cast<double>(x < 0.0) * (kPi - 2.0 * a);
+  return a * (1.0 - 2.0 * static_cast<double>(y < 0.0));
 }
 
-struct SensorRing {
-  std::array<Vec2, kProximitySensors> direction;  // unit vectors in the robot frame
-};
-
-const SensorRing& sensor_ring() {
-  static const SensorRing ring = [] {
-    SensorRing r;
-    for (int k = 0; k < kProximitySensors; ++k)
-      r.direction[k] = Vec2::from_polar(1.0, deg_to_rad(7.5 + 15.0 * k));
-    return r;
+/// Unit vectors of the sensors in the robot frame (x = forward).
+const std::array<Vec2, kSensors>& sensor_directions() {
+  static const std::array<Vec2, kSensors> directions = [] {
+    std::array<Vec2, kSensors> d;
+    for (int k = 0; k < kSensors; ++k)
+      d[k] = Vec2::from_polar(1.0, deg_to_rad(kFirstSensor_deg + kSensorSpacing_deg * k));
+    return d;
   }();
-  return ring;
+  return directions;
 }
+
+/// Widest angle between a sensor's radial ray and the bearing of a body of radius R whose
+/// centre is D >= 2R away at which the ray still meets the body within `range`. The ray runs
+/// from R to L = R + range from the robot centre. If the tangent point (at sqrt(D^2 - R^2))
+/// lies within L the limit is tangency, asin(R / D); beyond, it is where the ray's end touches
+/// the body (law of cosines). Zero when the body is out of reach.
+double max_hit_angle_rad(double distance_m, double radius_m, double range_m) {
+  const double reach_m = radius_m + range_m;
+  const double d = distance_m;
+  if (d >= reach_m + radius_m) return 0.0;
+  if (d * d - radius_m * radius_m <= reach_m * reach_m)
+    return std::asin(std::min(1.0, radius_m / d));
+  const double cos_limit = (reach_m * reach_m + d * d - radius_m * radius_m) / (2.0 * reach_m * d);
+  return std::acos(std::clamp(cos_limit, -1.0, 1.0));
+}
+
+/// floor(x) for x > -64, by truncation (no libm call on baseline x86-64).
+int floor_small(double x) { return static_cast<int>(x + 64.0) - 64; }
 
 /// Distance from a ring sensor to a disc, or -1 if the disc is not hit within range. The
 /// sensor sits at radius_m * u on the body and looks along u; `centre` is the other disc's
@@ -49,7 +74,7 @@ double ring_ray_distance(Vec2 u, Vec2 centre, double centre_norm_sq, double radi
   const double b = radius - p;
   if (b >= 0.0) return -1.0;  // looking away from (or tangent to) the other body
   const double c = centre_norm_sq - 2.0 * radius * p;
-  if (c <= 0.0) return 0.0;   // sensor inside the other body
+  if (c <= 0.0) return 0.0;  // sensor inside the other body
   const double discriminant = b * b - c;
   if (discriminant < 0.0) return -1.0;
   const double t = -b - std::sqrt(discriminant);
@@ -59,25 +84,51 @@ double ring_ray_distance(Vec2 u, Vec2 centre, double centre_norm_sq, double radi
 }  // namespace
 
 double proximity_reading(double distance_m) {
-  if (distance_m < 0.00989) return 1.0;
-  return 0.0100527 / (distance_m + 0.000163);
+  if (distance_m < kSaturation_m) return 1.0;
+  return kReadingScale / (distance_m + kReadingOffset_m);
+}
+
+TurnIncrement::Rotation TurnIncrement::rotation(double increment_rad) {
+  const double magnitude = std::abs(increment_rad);
+  // Zero for a drive (magnitude 0) and for a turn at the cached increment: one branch, not
+  // taken after the first turn. (Two tests would leave one that drives and turns, interleaved
+  // across robots, make unpredictable.) The values depend only on the magnitude, never on
+  // what was cached before.
+  if (magnitude * (magnitude - angle_rad_) != 0.0) [[unlikely]] {
+    angle_rad_ = magnitude;
+    cos_ = std::cos(magnitude);
+    sin_ = std::sin(magnitude);
+  }
+  // Arithmetic, not selects (GCC turns those into branches): sign in {-1, 0, 1}, and for
+  // sign 0 the identity exactly. 1 + (cos - 1) == cos exactly for cos >= 0.5 (Sterbenz),
+  // i.e. for any increment below 60 degrees per tick.
+  const double sign = static_cast<double>((increment_rad > 0.0) - (increment_rad < 0.0));
+  return {1.0 + (cos_ - 1.0) * std::abs(sign), sin_ * sign};
 }
 
 void integrate_differential_drive(std::span<Vec2> positions, std::span<double> headings_rad,
                                   std::span<Vec2> heading_dirs, std::span<const double> left_mps,
                                   std::span<const double> right_mps, double dt_s,
-                                  double wheel_base_m) {
+                                  double wheel_base_m, TurnIncrement& turn) {
+  const double dt_per_wheel_base = dt_s / wheel_base_m;
   for (size_t i = 0; i < positions.size(); ++i) {
     const double v = 0.5 * (left_mps[i] + right_mps[i]);
-    const double omega = (right_mps[i] - left_mps[i]) / wheel_base_m;
-    if (omega == 0.0) {
-      if (v != 0.0) positions[i] += heading_dirs[i] * (v * dt_s);
+    const double heading_step_rad = (right_mps[i] - left_mps[i]) * dt_per_wheel_base;
+    if (v * heading_step_rad != 0.0) [[unlikely]] {  // turning and driving: not a primitive
+      positions[i] += Vec2::from_polar(v * dt_s, headings_rad[i] + 0.5 * heading_step_rad);
+      headings_rad[i] = wrap_pi_near(headings_rad[i] + heading_step_rad);
+      heading_dirs[i] = Vec2::from_polar(1.0, headings_rad[i]);
       continue;
     }
-    if (v != 0.0)
-      positions[i] += Vec2::from_polar(v * dt_s, headings_rad[i] + 0.5 * omega * dt_s);
-    headings_rad[i] = wrap_pi_near(headings_rad[i] + omega * dt_s);
-    heading_dirs[i] = Vec2::from_polar(1.0, headings_rad[i]);
+    // A pure drive (step 0: the rotation is the identity, exactly) or a pure turn (v = 0: the
+    // position does not move, exactly), without branching on which. A turn rotates the cached
+    // direction rather than recompute it; it stays within ~1e-13 rad of headings_rad over a
+    // run (rounding only), far below any tolerance.
+    const Vec2 dir = heading_dirs[i];
+    positions[i] += dir * (v * dt_s);
+    headings_rad[i] = wrap_pi_near(headings_rad[i] + heading_step_rad);
+    const auto [c, s] = turn.rotation(heading_step_rad);
+    heading_dirs[i] = {c * dir.x - s * dir.y, s * dir.x + c * dir.y};
   }
 }
 
@@ -108,49 +159,64 @@ void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_h
   }
 }
 
-Vec2 proximity_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
-                      const NeighbourList& near, double radius_m, double range_m) {
+ProximityRing::ProximityRing(double radius_m, double range_m)
+    : radius_m_(radius_m),
+      range_m_(range_m),
+      contact_sq_m2_(4.0 * radius_m * radius_m),
+      reach_sq_m2_((2.0 * radius_m + range_m) * (2.0 * radius_m + range_m)) {
+  buckets_per_m2_ = kWindowBuckets / (reach_sq_m2_ - contact_sq_m2_);
+  for (int b = 0; b < kWindowBuckets; ++b) {
+    // The window narrows with distance, so a bucket's nearest edge bounds the whole bucket.
+    const double nearest_m = std::sqrt(contact_sq_m2_ + b / buckets_per_m2_);
+    const double half_deg = rad_to_deg(max_hit_angle_rad(nearest_m, radius_m, range_m));
+    half_window_sensors_[b] = (half_deg + kWindowMargin_deg) / kSensorSpacing_deg;
+  }
+}
+
+Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
+                                     Vec2 heading_dir, const NeighbourList& near) const {
   const Vec2 self = positions[robot];
-  const double reach = 2.0 * radius_m + range_m;
-  std::array<double, kProximitySensors> readings;
-  bool any = false;
   const double c = heading_dir.x, s = heading_dir.y;
-  const auto& ring = sensor_ring();
+  const auto& directions = sensor_directions();
+  std::array<double, kSensors> readings;  // valid where `seen` has the bit
+  std::uint32_t seen = 0;
   for (const std::uint32_t j : near.of(robot)) {
     const Vec2 delta = positions[j] - self;
-    if (delta.norm_sq() > reach * reach) continue;
-    if (!any) {
-      any = true;
-      readings.fill(0.0);
-    }
+    const double centre_norm_sq = delta.norm_sq();
+    if (centre_norm_sq > reach_sq_m2_) continue;
     // Work in the robot frame, where the sensor origins and directions are constants.
     const Vec2 centre{c * delta.x + s * delta.y, -s * delta.x + c * delta.y};
-    // Each ray is a radial half-line from the robot centre (the sensor sits on the body and
-    // looks outwards), so it can hit a disc of radius R centred at distance D only within
-    // asin(R / D) of the bearing: 30 deg for touching bodies (D >= 2R). The window of 7
-    // sensors covers +-(30 + 7.5 for the nearest-sensor rounding + approximation) deg;
-    // overlapping bodies (D < 2R, transient) get the whole ring.
-    const double centre_norm_sq = centre.norm_sq();
-    const bool overlapping = centre_norm_sq < 4.0 * radius_m * radius_m;
-    const int window = overlapping ? kProximitySensors / 2 : kSensorWindow;
-    const double bearing_deg = rad_to_deg(approximate_atan2(centre.y, centre.x));
-    // Index of the sensor nearest the bearing; +13.5 keeps the argument positive so the
-    // truncating cast rounds to nearest.
-    const int nearest = static_cast<int>((bearing_deg - 7.5) / 15.0 + 13.5) - 13;
-    for (int offset = -window; offset < window + (overlapping ? 0 : 1); ++offset) {
-      int k = nearest + offset;
-      if (k < 0) k += kProximitySensors;
-      if (k < 0) k += kProximitySensors;
-      if (k >= kProximitySensors) k -= kProximitySensors;
+    // Sensors k whose direction lies within the tabulated window around the bearing; bodies
+    // that overlap (transient, D < 2R) get the whole ring.
+    int first = 0, count = kSensors;
+    if (centre_norm_sq >= contact_sq_m2_) {
+      const int bucket =
+          std::min(kWindowBuckets - 1,
+                   static_cast<int>((centre_norm_sq - contact_sq_m2_) * buckets_per_m2_));
+      const double half = half_window_sensors_[bucket];
+      const double at =
+          approximate_atan2(centre.y, centre.x) * kSensorsPerRad - 0.5;  // sensor units
+      first = -floor_small(half - at);                                   // ceil(at - half)
+      count = floor_small(at + half) - first + 1;
+      first += kSensors * (first < 0);
+    }
+    for (int n = 0, k = first; n < count; ++n, k = k + 1 == kSensors ? 0 : k + 1) {
       const double t =
-          ring_ray_distance(ring.direction[k], centre, centre_norm_sq, radius_m, range_m);
-      if (t >= 0.0) readings[k] = std::max(readings[k], proximity_reading(t));
+          ring_ray_distance(directions[k], centre, centre_norm_sq, radius_m_, range_m_);
+      if (t < 0.0) continue;
+      const double reading = proximity_reading(t);
+      const std::uint32_t bit = 1u << k;
+      readings[k] = (seen & bit) ? std::max(readings[k], reading) : reading;
+      seen |= bit;
     }
   }
-  if (!any) return {};
+  if (seen == 0) return {};
   Vec2 sum;
-  for (int k = 0; k < kProximitySensors; ++k) sum += ring.direction[k] * readings[k];
-  return sum / static_cast<double>(kProximitySensors);
+  for (; seen != 0; seen &= seen - 1) {  // the sensors that saw something, ascending
+    const int k = std::countr_zero(seen);
+    sum += directions[k] * readings[k];
+  }
+  return sum / static_cast<double>(kSensors);
 }
 
 }  // namespace sf

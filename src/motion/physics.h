@@ -1,6 +1,7 @@
 #pragma once
 // Foot-bot body physics on plain arrays: differential-drive kinematics, robot-robot and
 // robot-arena contact resolution, and the 24-ray IR proximity ring.
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -9,13 +10,32 @@
 
 namespace sf {
 
+/// cos and sin of the last turn-on-the-spot increment: every robot turns at the same wheel
+/// speed, so a run needs one sincos rather than one per turning robot-tick. Left and right
+/// turns share it.
+class TurnIncrement {
+ public:
+  struct Rotation {
+    double cos_angle;
+    double sin_angle;
+  };
+  /// The rotation by increment_rad; exactly the identity for 0.
+  Rotation rotation(double increment_rad);
+
+ private:
+  double angle_rad_ = 0.0;
+  double cos_ = 1.0;
+  double sin_ = 0.0;
+};
+
 /// Integrates wheel speeds over dt. Primitives are pure turns or pure drives, for which the
 /// mid-point heading update is exact.
-/// `heading_dirs` caches (cos, sin) of each heading: a drive reuses it, a turn refreshes it.
+/// `heading_dirs` caches (cos, sin) of each heading: a drive reuses it, a turn on the spot
+/// rotates it by the turn increment (within rounding of recomputing it from the heading).
 void integrate_differential_drive(std::span<Vec2> positions, std::span<double> headings_rad,
                                   std::span<Vec2> heading_dirs, std::span<const double> left_mps,
                                   std::span<const double> right_mps, double dt_s,
-                                  double wheel_base_m);
+                                  double wheel_base_m, TurnIncrement& turn);
 
 /// Pushes overlapping discs apart (half the overlap each, lower id first) and keeps every
 /// robot inside the arena square [-half, half]^2. `near` must hold every pair that can
@@ -24,11 +44,32 @@ void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_h
                       const NeighbourList& near, int iterations);
 
 /// The foot-bot proximity ring: 24 IR sensors at 7.5 + 15 k degrees, range `range_m`,
-/// mounted on the body radius. Returns CPFA's collision vector: the average over all sensors
-/// of reading x unit vector, in the robot frame (x = forward). Zero when nothing is in range.
-/// `near` must hold every robot within 2 radius_m + range_m (it may hold more).
-Vec2 proximity_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
-                      const NeighbourList& near, double radius_m, double range_m);
+/// mounted on the body radius. Built once per run: it tabulates, for each distance to another
+/// body, the widest bearing offset at which a sensor ray can still hit it, so a neighbour costs
+/// the two or three rays that can see it rather than all 24.
+class ProximityRing {
+ public:
+  ProximityRing(double radius_m, double range_m);
+
+  /// CPFA's collision vector: the average over all sensors of reading x unit vector, in the
+  /// robot frame (x = forward). Zero when nothing is in range. `near` must hold every robot
+  /// within 2 radius_m + range_m of `robot` (it may hold more).
+  Vec2 collision_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
+                        const NeighbourList& near) const;
+
+  static constexpr int kSensors = 24;
+  static constexpr int kWindowBuckets = 64;
+
+ private:
+  double radius_m_;
+  double range_m_;
+  double contact_sq_m2_;  ///< (2 radius)^2: closer bodies overlap and get the whole ring
+  double reach_sq_m2_;    ///< (2 radius + range)^2: farther bodies are out of range
+  double buckets_per_m2_;
+  /// Half-width, in sensor spacings, of the bearing window in which a ray can hit a body at
+  /// squared distance in bucket b (the bucket's nearest edge, plus a margin).
+  std::array<double, kWindowBuckets> half_window_sensors_;
+};
 
 /// ARGoS foot-bot proximity reading for an obstacle at distance d from the sensor.
 double proximity_reading(double distance_m);

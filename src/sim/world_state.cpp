@@ -14,6 +14,11 @@ namespace {
 // The neighbour list is built once per tick, before contacts push robots apart; its radius
 // is widened by this margin (more than any push) and users test exact distances.
 constexpr double kIndexMargin_m = 0.05;
+// Verlet skin: the list is built this much wider and kept until some robot has moved half
+// of it (a robot drives 0.01 m per tick at 16 tps, so it lasts several ticks). Users filter
+// by exact distance in the same (i, j) order, so the run is bit-identical to rebuilding the
+// list every tick.
+constexpr double kVerletSkin_m = 0.2;
 constexpr int kContactIterations = 2;
 // Up to this many robots, a sort-and-sweep along x costs less than re-indexing the grid
 // each tick (16 robots: ~0.3k instructions vs ~4k for grid rebuild + queries, callgrind).
@@ -24,6 +29,7 @@ WorldState::WorldState(const SimConfig& config)
     : config_(config),
       nest_radius_sq_(kNestRadius_m * kNestRadius_m),
       dt_s_(config.run.dt_s()),
+      proximity_ring_(kRobotRadius_m, config.motion.proximity_range_m),
       motion_rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kMotion) {
   clock.ticks_per_second = config.run.ticks_per_second;
   const auto seed = static_cast<std::uint64_t>(config.run.seed);
@@ -33,8 +39,8 @@ WorldState::WorldState(const SimConfig& config)
   resource_grid.rebuild(resource_positions, 0.5, {{-half, -half}, {half, half}});
 
   Rng placement_rng(seed, StreamPurpose::kPlacement);
-  const auto poses = start_poses(config.swarm.robots, config.swarm.placement, config.swarm.spacing_m,
-                                 config.arena, placement_rng);
+  const auto poses = start_poses(config.swarm.robots, config.swarm.placement,
+                                 config.swarm.spacing_m, config.arena, placement_rng);
   for (const auto& pose : poses) {
     positions.push_back(pose.position);
     headings_rad.push_back(pose.heading_rad);
@@ -47,7 +53,8 @@ WorldState::WorldState(const SimConfig& config)
   carried.assign(n, -1);
   // Cells no smaller than a proximity query, and no more than about four per robot, so a
   // small swarm does not pay for clearing thousands of empty cells every tick.
-  neighbour_radius_m_ = 2.0 * kRobotRadius_m + config.motion.proximity_range_m + kIndexMargin_m;
+  neighbour_radius_m_ =
+      2.0 * kRobotRadius_m + config.motion.proximity_range_m + kIndexMargin_m + kVerletSkin_m;
   const double reach_m = neighbour_radius_m_;
   const double sparse_cell_m = config.arena.size_m / std::sqrt(4.0 * static_cast<double>(n) + 1.0);
   robot_cell_m_ = std::max(reach_m, sparse_cell_m);
@@ -55,7 +62,16 @@ WorldState::WorldState(const SimConfig& config)
   find_neighbours();
 }
 
+bool WorldState::neighbours_stale() const {
+  const double limit_sq = 0.25 * kVerletSkin_m * kVerletSkin_m;
+  double worst_sq = 0.0;
+  for (size_t i = 0; i < positions.size(); ++i)
+    worst_sq = std::max(worst_sq, distance_sq(positions[i], listed_positions_[i]));
+  return worst_sq > limit_sq;
+}
+
 void WorldState::find_neighbours() {
+  listed_positions_ = positions;
   if (positions.size() <= kAllPairsMaxRobots) {
     neighbours_.build_sweep(positions, neighbour_radius_m_);
     return;
@@ -72,16 +88,19 @@ bool WorldState::finished(EndCondition end) const {
 void WorldState::advance_clock() {
   ++clock.tick;
   clock.time_s = static_cast<double>(clock.tick) * dt_s_;
+  clock.half_second = clock.tick % (clock.ticks_per_second / 2) == 0;
 }
 
 void WorldState::move_robots() {
-  integrate_differential_drive(positions, headings_rad, heading_dirs, left_mps, right_mps, dt_s_, kWheelBase_m);
-  find_neighbours();
+  integrate_differential_drive(positions, headings_rad, heading_dirs, left_mps, right_mps, dt_s_,
+                               kWheelBase_m, turn_increment_);
+  if (neighbours_stale()) find_neighbours();
   resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
                    kContactIterations);
 }
 
-void WorldState::apply(std::uint32_t robot, const Command& command, const MoverConstants& mover) {
+void WorldState::apply_command(std::uint32_t robot, const Command& command,
+                               const MoverConstants& mover) {
   if (command.pickup >= 0 && carried[robot] < 0 &&
       resource_grid.contains(static_cast<UniformGrid::Index>(command.pickup))) {
     resource_grid.remove(static_cast<UniformGrid::Index>(command.pickup));
@@ -98,13 +117,8 @@ void WorldState::apply(std::uint32_t robot, const Command& command, const MoverC
   }
   if (command.stop) mover_stop(movers[robot]);
   if (command.set_target)
-    mover_set_target(movers[robot], mover, command.target, command.heading_to_nest, positions[robot],
-                     motion_rng_);
-}
-
-Vec2 WorldState::proximity(std::uint32_t robot) const {
-  return proximity_vector(robot, positions, heading_dirs[robot], neighbours_, kRobotRadius_m,
-                          config_.motion.proximity_range_m);
+    mover_set_target(movers[robot], mover, command.target, command.heading_to_nest,
+                     positions[robot], motion_rng_);
 }
 
 SceneInfo WorldState::scene_info() const {

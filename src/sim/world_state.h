@@ -12,6 +12,7 @@
 #include "core/vec2.h"
 #include "motion/mover.h"
 #include "motion/neighbours.h"
+#include "motion/physics.h"
 #include "sim/run_result.h"
 #include "sim/sim_config.h"
 #include "sim/snapshot.h"
@@ -33,9 +34,15 @@ class WorldState {
   /// Physics phase: wheel commands of the last tick, contacts, spatial re-index.
   void move_robots();
   /// Applies a controller command: pickup, delivery, stop, new target.
-  void apply(std::uint32_t robot, const Command& command, const MoverConstants& mover);
+  void apply(std::uint32_t robot, const Command& command, const MoverConstants& mover) {
+    if (command.pickup >= 0 || command.deliver || command.stop || command.set_target)
+      apply_command(robot, command, mover);
+  }
   /// CPFA collision vector of the proximity ring (robot frame).
-  Vec2 proximity(std::uint32_t robot) const;
+  Vec2 proximity(std::uint32_t robot) const {
+    if (neighbours_.of(robot).empty()) return {};  // most robots, most ticks
+    return proximity_ring_.collision_vector(robot, positions, heading_dirs[robot], neighbours_);
+  }
 
   SceneInfo scene_info() const;
   Snapshot snapshot() const;
@@ -60,13 +67,19 @@ class WorldState {
   std::vector<ResourceEvent> events;
 
  private:
+  /// True once some robot has moved half the Verlet skin since the list was built.
+  bool neighbours_stale() const;
+  void apply_command(std::uint32_t robot, const Command& command, const MoverConstants& mover);
   void find_neighbours();
 
   const SimConfig& config_;
   double nest_radius_sq_;
   double dt_s_;
   UniformGrid robot_grid_;
-  NeighbourList neighbours_;  ///< pairs within proximity reach, rebuilt each tick
+  NeighbourList neighbours_;            ///< pairs within proximity reach, rebuilt each tick
+  std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
+  ProximityRing proximity_ring_;
+  TurnIncrement turn_increment_;
   GridBounds robot_bounds_;
   double robot_cell_m_;
   double neighbour_radius_m_;

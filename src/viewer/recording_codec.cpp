@@ -15,6 +15,7 @@ constexpr std::uint8_t kCarryingFlag = 1 << 0;
 constexpr std::uint8_t kTargetFlag = 1 << 1;
 constexpr std::uint8_t kSameTargetFlag = 1 << 2;  ///< target as in the previous sample
 constexpr std::uint64_t kMaxRobots = 10'000'000;
+constexpr std::size_t kMaxStates = 256;  ///< a robot's state is one byte
 
 /// A target equal to the robot's previous one is a flag bit instead of 4+ bytes.
 void encode_robots(const std::vector<RecRobot>& robots, const std::vector<RecRobot>& held,
@@ -196,7 +197,10 @@ DecodedHeader decode_header(ByteReader& in) {
   if (!(s.quantum_m > 0.0) || !(s.ticks_per_second > 0.0)) throw RecordingError("bad header");
   s.sample_every_ticks = static_cast<std::int64_t>(in.varint());
   s.algorithm = in.str();
-  s.state_names.resize(in.count());
+  const std::size_t states = in.count();
+  if (states > kMaxStates)
+    throw RecordingError("implausible state count " + std::to_string(states));
+  s.state_names.resize(states);
   for (std::string& name : s.state_names) name = in.str();
   s.resources.resize(in.count());
   for (QPoint& p : s.resources) read_item(in, p);
@@ -209,7 +213,9 @@ DecodedHeader decode_header(ByteReader& in) {
     e = decode_event(in, previous_tick);
     previous_tick = e.tick;
   }
-  h.sample_count = in.varint();
+  // Every sample takes at least 3 bytes (tick, robot count, layer mask): a count beyond the
+  // bytes left is refused here, not after decoding what there is.
+  h.sample_count = in.count();
   return h;
 }
 

@@ -29,7 +29,7 @@ struct ArpcRobotFixture : ::testing::Test {
   void SetUp() override {
     config.swarm.robots = 1;
     init();
-    in.clock = {8, 0.5, 16};  // a half-second tick
+    in.clock = TickClock::at(8, 16);  // a half-second tick
     set_food({});
   }
   /// Re-resolves the settings after a test changed config.
@@ -59,7 +59,7 @@ struct ArpcRobotFixture : ::testing::Test {
   void follow(const Command& out) {
     if (out.set_target) in.target = out.target;
   }
-  void at_tick(std::int64_t tick) { in.clock = {tick, static_cast<double>(tick) / 16.0, 16}; }
+  void at_tick(std::int64_t tick) { in.clock = TickClock::at(tick, 16); }
   /// A cluster around `centre`: two reported points, then a map update.
   void seed_cluster(Vec2 centre) {
     const std::vector<Vec2> pts = {centre - Vec2{0.2, 0}, centre + Vec2{0.2, 0}};

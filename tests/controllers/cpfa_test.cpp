@@ -22,7 +22,7 @@ struct CpfaFixture : ::testing::Test {
   void SetUp() override {
     k = make_cpfa_constants(config);
     robot.rng = Rng(42);
-    in.clock = {8, 0.5, 16};  // a half-second tick
+    in.clock = TickClock::at(8, 16);  // a half-second tick
     set_food({});
   }
   void set_food(std::vector<Vec2> items) {
@@ -62,7 +62,7 @@ TEST_F(CpfaFixture, DepartingNeverSwitchesBeforeReachingTheNestCentre) {
 TEST_F(CpfaFixture, DepartingChecksOnlyOnHalfSecondTicks) {
   config.cpfa.prob_switch_to_search = 1.0;
   in.target = {3.0, 6.915};
-  in.clock = {9, 9.0 / 16, 16};
+  in.clock = TickClock::at(9, 16);
   step();
   EXPECT_EQ(robot.state, CpfaState::kDeparting);
 }
@@ -80,7 +80,7 @@ TEST_F(CpfaFixture, ReachingUninformedTargetPicksANewBoundaryPoint) {
 TEST_F(CpfaFixture, InformedArrivalStartsSearchingAtAnyTick) {
   robot.informed = true;
   robot.using_site_fidelity = true;
-  in.clock = {9, 9.0 / 16, 16};
+  in.clock = TickClock::at(9, 16);
   in.target = {2.0, 2.0};
   in.position = {2.0, 2.04};
   step();
@@ -172,7 +172,7 @@ TEST_F(CpfaFixture, ReturningInNestDeliversLaysPheromoneAndUsesSiteFidelity) {
   robot.resource_density = 2;
   robot.site_fidelity = {3.0, -2.0};
   in.in_nest = true;
-  in.clock = {100, 6.25, 16};
+  in.clock = TickClock::at(100, 16);
   const Command out = step();
   EXPECT_TRUE(out.deliver);
   ASSERT_EQ(pheromones.items().size(), 1u);

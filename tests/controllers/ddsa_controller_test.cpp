@@ -33,7 +33,7 @@ struct DdsaFixture : ::testing::Test {
   }
   void advance(std::int64_t ticks) {
     tick += ticks;
-    in.clock = {tick, static_cast<double>(tick) / 16.0, 16};
+    in.clock = TickClock::at(tick, 16);
   }
   Command step(DdsaController& c, DdsaNest& nest) {
     Command out;

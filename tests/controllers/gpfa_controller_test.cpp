@@ -32,7 +32,7 @@ struct GpfaFixture : ::testing::Test {
   }
   void advance(std::int64_t ticks) {
     tick += ticks;
-    in.clock = {tick, static_cast<double>(tick) / 16.0, 16};
+    in.clock = TickClock::at(tick, 16);
   }
   Command step(GpfaController& c, GpfaNest& nest) {
     Command out;

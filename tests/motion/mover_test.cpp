@@ -17,6 +17,7 @@ struct MoverFixture : ::testing::Test {
   Rng rng{1};
   Vec2 position{0.0, 0.0};
   double heading = 0.0;
+  TurnIncrement turn;
 
   /// Runs the mover for one tick and integrates its command (no obstacles).
   void tick(Vec2 obstacle = {}) {
@@ -25,15 +26,15 @@ struct MoverFixture : ::testing::Test {
     double h[1] = {heading};
     Vec2 dir[1] = {Vec2::from_polar(1.0, heading)};
     const double l[1] = {m.command.left_mps}, r[1] = {m.command.right_mps};
-    integrate_differential_drive(p, h, dir, l, r, 1.0 / 16.0, 0.14);
+    integrate_differential_drive(p, h, dir, l, r, 1.0 / 16.0, 0.14, turn);
     position = p[0];
     heading = h[0];
   }
 };
 
 TEST_F(MoverFixture, PrimitiveDurationsFollowTheReferenceRounding) {
-  EXPECT_EQ(forward_ticks(c, 0.08), 8);     // 16 tps * 8 cm / 16 cm/s
-  EXPECT_EQ(turn_ticks(c, 90.0), 19);       // ceil(16 * 0.105 * 90 / 8) = ceil(18.9)
+  EXPECT_EQ(forward_ticks(c, 0.08), 8);  // 16 tps * 8 cm / 16 cm/s
+  EXPECT_EQ(turn_ticks(c, 90.0), 19);    // ceil(16 * 0.105 * 90 / 8) = ceil(18.9)
   EXPECT_EQ(forward_ticks(c, 0.081), 9);
 }
 
@@ -54,7 +55,7 @@ TEST_F(MoverFixture, ForwardStepTakesTwoIdleTicksThenCoastsOneExtraTick) {
 
 TEST_F(MoverFixture, TurnUnderRotatesWithTheReferenceConstant) {
   mover_set_target(m, c, {0.0, 1.0}, false, position, rng);  // 90 degrees left
-  for (int t = 0; t < 2 + 19; ++t) tick();                  // plan, pop, 19 ticks
+  for (int t = 0; t < 2 + 19; ++t) tick();                   // plan, pop, 19 ticks
   EXPECT_NEAR(rad_to_deg(heading), 19 * 0.0625 * 0.16 / 0.14 * 180.0 / kPi, 1e-9);
   EXPECT_LT(rad_to_deg(heading), 90.0 - 5.0);  // ~82 degrees, corrected by re-planning
   for (int t = 0; t < 200; ++t) tick();

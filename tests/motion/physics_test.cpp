@@ -26,7 +26,8 @@ TEST(Physics, DifferentialDriveStraightAndTurn) {
   std::vector<double> h = {0.0, 0.0};
   std::vector<Vec2> dir = {{1, 0}, {1, 0}};
   std::vector<double> l = {0.16, -0.08}, r = {0.16, 0.08};
-  integrate_differential_drive(p, h, dir, l, r, 1.0, 0.14);
+  TurnIncrement turn;
+  integrate_differential_drive(p, h, dir, l, r, 1.0, 0.14, turn);
   EXPECT_NEAR(dir[1].angle(), h[1], 1e-12);
   EXPECT_NEAR(p[0].x, 0.16, 1e-12);
   EXPECT_NEAR(h[1], 0.16 / 0.14, 1e-12);
@@ -77,7 +78,8 @@ TEST(Physics, SweepNeighboursEqualGridNeighbours) {
   for (int round = 0; round < 3; ++round) {  // the x order persists between builds
     sweep.build_sweep(p, 0.32);
     ASSERT_EQ(sweep.pairs().size(), grid_list.pairs().size());
-    for (size_t k = 0; k < sweep.pairs().size(); ++k) EXPECT_EQ(sweep.pairs()[k], grid_list.pairs()[k]);
+    for (size_t k = 0; k < sweep.pairs().size(); ++k)
+      EXPECT_EQ(sweep.pairs()[k], grid_list.pairs()[k]);
   }
 }
 
@@ -112,10 +114,56 @@ TEST(Physics, WindowedProximityEqualsAllRays) {
     }
     const double heading = rng.uniform(-kPi, kPi);
     const auto near = index_of(p);
-    const Vec2 fast = proximity_vector(0, p, Vec2::from_polar(1.0, heading), near, kR, 0.1);
+    const Vec2 fast =
+        ProximityRing(kR, 0.1).collision_vector(0, p, Vec2::from_polar(1.0, heading), near);
     const Vec2 slow = brute_force_proximity(0, p, heading);  // robot frame, like `fast`
     EXPECT_NEAR(fast.x, slow.x, 2e-3) << trial;
     EXPECT_NEAR(fast.y, slow.y, 2e-3) << trial;
+  }
+}
+
+/// Reference: all 24 rays against every other robot, each by the law of cosines (the ray from
+/// the centre at angle a meets the disc at the smaller root of s^2 - 2 s (C.u) + |C|^2 - R^2).
+Vec2 all_rays_proximity(size_t robot, const std::vector<Vec2>& p, double heading, double range) {
+  double readings[24] = {};
+  for (size_t j = 0; j < p.size(); ++j) {
+    if (j == robot) continue;
+    const Vec2 c = p[j] - p[robot];
+    for (int k = 0; k < 24; ++k) {
+      const Vec2 u = Vec2::from_polar(1.0, heading + deg_to_rad(7.5 + 15.0 * k));
+      const double along = c.dot(u), disc = along * along - c.norm_sq() + kR * kR;
+      if (disc < 0.0) continue;
+      const double s_in = along - std::sqrt(disc), s_out = along + std::sqrt(disc);
+      if (s_out < kR) continue;  // the body lies behind the sensor
+      const double t = std::max(0.0, s_in - kR);
+      if (t <= range) readings[k] = std::max(readings[k], proximity_reading(t));
+    }
+  }
+  Vec2 sum;
+  for (int k = 0; k < 24; ++k) sum += Vec2::from_polar(readings[k], deg_to_rad(7.5 + 15.0 * k));
+  return sum / 24.0;
+}
+
+TEST(Physics, WindowedProximityEqualsExactAllRaysEverywhere) {
+  // Dense sampling of distance (every window bucket, both sides of each edge) and bearing
+  // (sensor directions, their midpoints and window edges), for two ranges.
+  Rng rng(14);
+  for (const double range : {0.1, 0.05}) {
+    const ProximityRing ring(kR, range);
+    for (int trial = 0; trial < 20000; ++trial) {
+      const double d = rng.uniform(2 * kR, 2 * kR + range + 0.01);
+      const double bearing = rng.uniform(-kPi, kPi);
+      const double heading =
+          rng.below(4) == 0 ? deg_to_rad(15.0 * rng.below(24)) : rng.uniform(-kPi, kPi);
+      const std::vector<Vec2> p = {{0.3, -0.2}, Vec2{0.3, -0.2} + Vec2::from_polar(d, bearing)};
+      const auto near = index_of(p);
+      const Vec2 fast = ring.collision_vector(0, p, Vec2::from_polar(1.0, heading), near);
+      const Vec2 exact = all_rays_proximity(0, p, heading, range);
+      ASSERT_NEAR(fast.x, exact.x, 1e-9)
+          << "d=" << d << " bearing=" << bearing << " heading=" << heading;
+      ASSERT_NEAR(fast.y, exact.y, 1e-9)
+          << "d=" << d << " bearing=" << bearing << " heading=" << heading;
+    }
   }
 }
 
@@ -128,17 +176,18 @@ TEST(Physics, ProximityVectorPointsAtTheObstacle) {
   // Obstacle 0.05 m ahead of the front edge, robot heading +90 degrees.
   std::vector<Vec2> p = {{0, 0}, {0, 2 * kR + 0.05}};
   auto g = index_of(p);
-  const Vec2 v = proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1);
+  const Vec2 v = ProximityRing(kR, 0.1).collision_vector(0, p, Vec2{0, 1}, g);
   ASSERT_GT(v.norm(), 0.0);
   EXPECT_NEAR(v.angle(), 0.0, deg_to_rad(1.0));  // straight ahead in the robot frame
   // Out of range: nothing.
   p[1] = {0, 2 * kR + 0.15};
   g = index_of(p);
-  EXPECT_EQ(proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1).norm(), 0.0);
+  EXPECT_EQ(ProximityRing(kR, 0.1).collision_vector(0, p, Vec2{0, 1}, g).norm(), 0.0);
   // Behind: vector points backwards.
   p[1] = {0, -(2 * kR + 0.03)};
   g = index_of(p);
-  EXPECT_GT(std::abs(proximity_vector(0, p, Vec2{0, 1}, g, kR, 0.1).angle()), deg_to_rad(150));
+  EXPECT_GT(std::abs(ProximityRing(kR, 0.1).collision_vector(0, p, Vec2{0, 1}, g).angle()),
+            deg_to_rad(150));
 }
 
 }  // namespace
