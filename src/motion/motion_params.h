@@ -5,14 +5,16 @@
 namespace sf {
 
 struct MotionParams {
-  double forward_speed_mps = 0.16;   ///< RobotForwardSpeed 16 cm/s
-  double rotation_speed_mps = 0.08;  ///< wheel speed during in-place turns (RobotRotationSpeed 8 cm/s)
+  double forward_speed_mps = 0.16;  ///< RobotForwardSpeed 16 cm/s
+  double rotation_speed_mps =
+      0.08;  ///< wheel speed during in-place turns (RobotRotationSpeed 8 cm/s)
   double target_distance_tolerance_m = 0.05;
   double target_angle_tolerance_rad = 0.1;
   double nest_distance_tolerance_m = 0.05;
   double nest_angle_tolerance_rad = 0.1;
-  /// Turn-duration constant of BaseController (cm of wheel travel per degree). The reference uses 0.105,
-  /// which under-rotates by ~14%; the geometric value is 0.1222 (wheel base/2 * pi/180 in cm).
+  /// Turn-duration constant of BaseController (cm of wheel travel per degree). The reference uses
+  /// 0.105, which under-rotates by ~14%; the geometric value is 0.1222 (wheel base/2 * pi/180 in
+  /// cm).
   double turn_cm_per_deg = 0.105;
   /// Reference quirk: a drive runs one tick longer than planned (the zero command arrives late):
   /// an 8 cm search step covers 9 cm.
@@ -23,13 +25,14 @@ struct MotionParams {
   bool coast_tick_turns = false;
   /// Zero-command ticks between consecutive primitives (plan + pop in the reference).
   std::int64_t idle_ticks_between_primitives = 2;
-  double proximity_range_m = 0.1;            ///< foot-bot IR ring range
-  double avoidance_half_cone_deg = 37.5;     ///< obstacle-in-front cone of CollisionDetection
-  double avoidance_step_m = 0.08;            ///< back-off step queued after the avoidance turn
-  double destination_noise_stdev = 0.0;      ///< x distance to previous target (reference quirk)
+  double proximity_range_m = 0.1;         ///< foot-bot IR ring range
+  double avoidance_half_cone_deg = 37.5;  ///< obstacle-in-front cone of CollisionDetection
+  double avoidance_step_m = 0.08;         ///< back-off step queued after the avoidance turn
+  double destination_noise_stdev = 0.0;   ///< x distance to previous target (reference quirk)
 
   void visit_fields(FieldVisitor& v) {
-    v.real("forward_speed_mps", forward_speed_mps, {0.001, 10.0, true}, "m/s", "forward wheel speed");
+    v.real("forward_speed_mps", forward_speed_mps, {0.001, 10.0, true}, "m/s",
+           "forward wheel speed");
     v.real("rotation_speed_mps", rotation_speed_mps, {0.001, 10.0, true}, "m/s",
            "wheel speed during in-place turns");
     v.real("target_distance_tolerance_m", target_distance_tolerance_m, {0.0, 10.0, true}, "m",

@@ -57,6 +57,9 @@ class ProximityRing {
   Vec2 collision_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
                         const NeighbourList& near) const;
 
+  /// Squared centre distance beyond which another body cannot be sensed.
+  double reach_sq_m2() const { return reach_sq_m2_; }
+
   static constexpr int kSensors = 24;
   static constexpr int kWindowBuckets = 64;
 

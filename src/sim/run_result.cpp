@@ -11,7 +11,9 @@ std::vector<double> times_of(const std::vector<ResourceEvent>& events, EventKind
 }
 }  // namespace
 
-std::vector<double> RunResult::pickup_times_s() const { return times_of(events, EventKind::kPickup); }
+std::vector<double> RunResult::pickup_times_s() const {
+  return times_of(events, EventKind::kPickup);
+}
 std::vector<double> RunResult::delivery_times_s() const {
   return times_of(events, EventKind::kDelivery);
 }

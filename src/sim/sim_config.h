@@ -31,9 +31,10 @@ struct SwarmParams {
   void visit_fields(FieldVisitor& v) {
     visit_enum(v, "algorithm", algorithm, kAlgorithmNames, "controller: cpfa, gpfa, arpc or ddsa");
     v.integer("robots", robots, {1, 100'000}, "number of robots");
-    visit_enum(v, "placement", placement, kPlacementNames,
-               "start: paper-grid (4 groups of 4 rows at (+-1,+-0.5) m), nest (grid at the origin), "
-               "random (uniform, non-overlapping)");
+    visit_enum(
+        v, "placement", placement, kPlacementNames,
+        "start: paper-grid (4 groups of 4 rows at (+-1,+-0.5) m), nest (grid at the origin), "
+        "random (uniform, non-overlapping)");
     v.real("spacing_m", spacing_m, {0.17, 10.0}, "m", "distance between robots in the start grids");
   }
 };

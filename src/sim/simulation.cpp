@@ -26,9 +26,10 @@ constexpr AlgorithmEntry kRegistry[] = {
 RunResult simulate(const SimConfig& config, const RunHooks* hooks) {
   for (const auto& entry : kRegistry)
     if (entry.algorithm == config.swarm.algorithm) return entry.run(config, hooks);
-  throw std::invalid_argument("swarm.algorithm '" +
-                              std::string(kAlgorithmNames[static_cast<size_t>(config.swarm.algorithm)]) +
-                              "' is not built into this swarmforage");
+  throw std::invalid_argument(
+      "swarm.algorithm '" +
+      std::string(kAlgorithmNames[static_cast<size_t>(config.swarm.algorithm)]) +
+      "' is not built into this swarmforage");
 }
 
 }  // namespace sf

@@ -35,7 +35,7 @@ struct VisitGridSnapshot {
   int cols = 0;
   int rows = 0;
   double cell_size_m = 0.0;
-  Vec2 origin;                      ///< lower-left corner of cell (0,0)
+  Vec2 origin;                       ///< lower-left corner of cell (0,0)
   std::vector<std::int32_t> visits;  ///< row-major, rows * cols
 };
 
@@ -48,11 +48,12 @@ struct Snapshot {
   std::int64_t tick = 0;
   double time_s = 0.0;
   std::vector<RobotSnapshot> robots;
-  std::vector<PheromoneSnapshot> pheromones;      ///< CPFA waypoints at the nest
-  std::vector<RecordedPoint> repulsive_points;    ///< ARPC points recorded but not yet reported (yellow)
-  std::vector<ClusterSnapshot> clusters;          ///< ARPC cluster map (magenta)
-  std::vector<Vec2> singletons;                   ///< ARPC memoised unclustered points
-  VisitGridSnapshot visit_grid;                   ///< GPFA visit counts (cols == 0 when absent)
+  std::vector<PheromoneSnapshot> pheromones;  ///< CPFA waypoints at the nest
+  std::vector<RecordedPoint>
+      repulsive_points;                   ///< ARPC points recorded but not yet reported (yellow)
+  std::vector<ClusterSnapshot> clusters;  ///< ARPC cluster map (magenta)
+  std::vector<Vec2> singletons;           ///< ARPC memoised unclustered points
+  VisitGridSnapshot visit_grid;           ///< GPFA visit counts (cols == 0 when absent)
 };
 
 /// Static description of a run for the viewer (written once at the start).

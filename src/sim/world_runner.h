@@ -7,11 +7,14 @@
 //   1. advance the clock
 //   2. move: apply last tick's wheel commands, resolve contacts, re-index robots
 //   3. nest pre-step (e.g. pheromone decay)
-//   4. for each robot in id order: sense -> controller step -> apply command (pickup,
-//      delivery, target) -> mover step (collision avoidance, primitives)
-//      A contested pickup goes to the lowest id, which acts first.
-//   5. nest post-step (e.g. cluster-map update)
-//   6. end test: all resources delivered (or picked up), or the time limit
+//   4. controllers, each robot in id order: sense -> controller step -> apply command
+//      (pickup, delivery, target). A contested pickup goes to the lowest id, which acts first.
+//   5. movers: collision avoidance from the proximity ring, then the running primitive or
+//      the planner (WorldState::step_movers). A mover reads only its own state and positions,
+//      which stay put within a tick, so running them after all controllers gives exactly the
+//      results of interleaving them robot by robot, as the reference does.
+//   6. nest post-step (e.g. cluster-map update)
+//   7. end test: all resources delivered (or picked up), or the time limit
 #include <cstdint>
 #include <vector>
 
@@ -42,14 +45,15 @@ class WorldRunner {
     const bool sampling = hooks && hooks->on_sample && hooks->sample_every_ticks > 0;
     if (hooks && hooks->on_start) hooks->on_start(scene_info());
     if (sampling) hooks->on_sample(snapshot());
-    const auto max_ticks = static_cast<std::int64_t>(config_.run.max_time_s *
-                                                     static_cast<double>(config_.run.ticks_per_second));
+    const auto max_ticks = static_cast<std::int64_t>(
+        config_.run.max_time_s * static_cast<double>(config_.run.ticks_per_second));
     while (world_.clock.tick < max_ticks && !world_.finished(config_.run.end_condition)) {
       tick();
       if (sampling && world_.clock.tick % hooks->sample_every_ticks == 0)
         hooks->on_sample(snapshot());
     }
-    if (sampling && world_.clock.tick % hooks->sample_every_ticks != 0) hooks->on_sample(snapshot());
+    if (sampling && world_.clock.tick % hooks->sample_every_ticks != 0)
+      hooks->on_sample(snapshot());
     RunResult result = world_.result();
     nest_.append_extras(result.extras);
     world_.append_motion_extras(result.extras);
@@ -63,14 +67,32 @@ class WorldRunner {
     world_.advance_clock();
     world_.move_robots();
     nest_.pre_step(world_.clock);
-    for (std::uint32_t i = 0; i < world_.robot_count(); ++i) step_robot(i);
+    decide_all();
+    world_.step_movers(mover_constants_);
     // Optional: messages robots send from the field (ARPC authors'-code variant).
-    if constexpr (requires(Controller& c, Nest& n) { c.deliver_field_reports(n); })
+    if constexpr (requires(Controller & c, Nest & n) { c.deliver_field_reports(n); })
       controller_.deliver_field_reports(nest_);
     nest_.post_step(world_.clock);
   }
 
-  void step_robot(std::uint32_t i) {
+  /// Phase 4. A controller may declare robots idle this tick (`idle(robot, clock)`: its step
+  /// would do nothing, e.g. CPFA's SEARCHING between half-second ticks); those are skipped,
+  /// choosing them without a branch per robot.
+  void decide_all() {
+    const std::uint32_t n = world_.robot_count();
+    if constexpr (requires(const Controller& c) { c.idle(0u, world_.clock); }) {
+      std::uint32_t active = 0;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        active_robots_[active] = i;
+        active += !controller_.idle(i, world_.clock);
+      }
+      for (std::uint32_t k = 0; k < active; ++k) decide(active_robots_[k]);
+    } else {
+      for (std::uint32_t i = 0; i < n; ++i) decide(i);
+    }
+  }
+
+  void decide(std::uint32_t i) {
     Perception in;
     in.clock = world_.clock;
     in.position = world_.positions[i];
@@ -81,11 +103,6 @@ class WorldRunner {
     Command command;
     controller_.step(i, in, in.in_nest ? &nest_ : nullptr, command);
     world_.apply(i, command, mover_constants_);
-    const Vec2 obstacle = world_.proximity(i);
-    mover_step(world_.movers[i], mover_constants_, world_.positions[i], world_.headings_rad[i],
-               obstacle);
-    world_.left_mps[i] = world_.movers[i].command.left_mps;
-    world_.right_mps[i] = world_.movers[i].command.right_mps;
   }
 
   SceneInfo scene_info() const {
@@ -109,6 +126,7 @@ class WorldRunner {
   MoverConstants mover_constants_;
   Controller controller_;
   Nest nest_;
+  std::vector<std::uint32_t> active_robots_ = std::vector<std::uint32_t>(world_.robot_count());
 };
 
 template <class Controller>

@@ -51,6 +51,9 @@ WorldState::WorldState(const SimConfig& config)
   right_mps.assign(n, 0.0);
   movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
   carried.assign(n, -1);
+  sensing_.assign(n, 0);
+  sensing_movers_.assign(n, 0);
+  between_movers_.assign(n, 0);
   // Cells no smaller than a proximity query, and no more than about four per robot, so a
   // small swarm does not pay for clearing thousands of empty cells every tick.
   neighbour_radius_m_ =
@@ -97,6 +100,7 @@ void WorldState::move_robots() {
   if (neighbours_stale()) find_neighbours();
   resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
                    kContactIterations);
+  mark_sensing_robots();
 }
 
 void WorldState::apply_command(std::uint32_t robot, const Command& command,
@@ -119,6 +123,52 @@ void WorldState::apply_command(std::uint32_t robot, const Command& command,
   if (command.set_target)
     mover_set_target(movers[robot], mover, command.target, command.heading_to_nest,
                      positions[robot], motion_rng_);
+}
+
+void WorldState::mark_sensing_robots() {
+  std::fill(sensing_.begin(), sensing_.end(), std::uint8_t{0});
+  const double reach_sq = proximity_ring_.reach_sq_m2();
+  for (const auto& [i, j] : neighbours_.pairs()) {
+    const auto in_reach =
+        static_cast<std::uint8_t>(distance_sq(positions[i], positions[j]) <= reach_sq);
+    sensing_[i] |= in_reach;
+    sensing_[j] |= in_reach;
+  }
+}
+
+void WorldState::step_movers(const MoverConstants& mover) {
+  // Most robots, most ticks: nothing within proximity reach and a primitive still running,
+  // which only counts down. That case is done here for all robots without a branch (which
+  // robot takes it is as good as random to a branch predictor). The others go to two lists,
+  // stepped in full after: robots that sense a neighbour, and robots between primitives.
+  std::uint32_t sensing = 0, between = 0;
+  for (std::uint32_t i = 0; i < robot_count(); ++i) {
+    MoverState& m = movers[i];
+    const bool senses = sensing_[i] != 0;
+    const bool running = (m.current != Primitive::kStop) & (m.ticks_left > 0);
+    const bool quiet = !senses & running;
+    m.ticks_left -= quiet;
+    const WheelCommand keep_or_run[2] = {m.command, mover.speeds[static_cast<int>(m.current)]};
+    m.command = keep_or_run[quiet];
+    sensing_movers_[sensing] = i;
+    sensing += senses;
+    between_movers_[between] = i;
+    between += !senses & !running;
+  }
+  for (std::uint32_t k = 0; k < between; ++k) {
+    const std::uint32_t i = between_movers_[k];
+    mover_step_general(movers[i], mover, positions[i], headings_rad[i], Vec2{});
+  }
+  for (std::uint32_t k = 0; k < sensing; ++k) {
+    const std::uint32_t i = sensing_movers_[k];
+    const Vec2 obstacle =
+        proximity_ring_.collision_vector(i, positions, heading_dirs[i], neighbours_);
+    mover_step(movers[i], mover, positions[i], headings_rad[i], obstacle);
+  }
+  for (std::uint32_t i = 0; i < robot_count(); ++i) {
+    left_mps[i] = movers[i].command.left_mps;
+    right_mps[i] = movers[i].command.right_mps;
+  }
 }
 
 SceneInfo WorldState::scene_info() const {

@@ -38,9 +38,12 @@ class WorldState {
     if (command.pickup >= 0 || command.deliver || command.stop || command.set_target)
       apply_command(robot, command, mover);
   }
+  /// Mover phase: collision avoidance and primitives for every robot; writes the wheel
+  /// commands the physics applies next tick.
+  void step_movers(const MoverConstants& mover);
   /// CPFA collision vector of the proximity ring (robot frame).
   Vec2 proximity(std::uint32_t robot) const {
-    if (neighbours_.of(robot).empty()) return {};  // most robots, most ticks
+    if (!sensing_[robot]) return {};  // most robots, most ticks
     return proximity_ring_.collision_vector(robot, positions, heading_dirs[robot], neighbours_);
   }
 
@@ -69,6 +72,8 @@ class WorldState {
  private:
   /// True once some robot has moved half the Verlet skin since the list was built.
   bool neighbours_stale() const;
+  /// Sets sensing_ from the neighbour pairs, once positions are final for the tick.
+  void mark_sensing_robots();
   void apply_command(std::uint32_t robot, const Command& command, const MoverConstants& mover);
   void find_neighbours();
 
@@ -78,6 +83,9 @@ class WorldState {
   UniformGrid robot_grid_;
   NeighbourList neighbours_;            ///< pairs within proximity reach, rebuilt each tick
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
+  std::vector<std::uint8_t> sensing_;   ///< 1: another robot within proximity reach this tick
+  std::vector<std::uint32_t> sensing_movers_;  ///< step_movers scratch
+  std::vector<std::uint32_t> between_movers_;  ///< step_movers scratch
   ProximityRing proximity_ring_;
   TurnIncrement turn_increment_;
   GridBounds robot_bounds_;

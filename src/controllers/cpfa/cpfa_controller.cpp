@@ -34,12 +34,18 @@ CpfaController::CpfaController(const SimConfig& config, std::int64_t robots)
 
 void cpfa_state_step(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones) {
   switch (r.state) {
-    case CpfaState::kDeparting: cpfa_departing(r, s); break;
+    case CpfaState::kDeparting:
+      cpfa_departing(r, s);
+      break;
     case CpfaState::kSearching:
       if (s.in.clock.decision_tick()) cpfa_searching(r, s);
       break;
-    case CpfaState::kReturning: cpfa_returning(r, s, pheromones); break;
-    case CpfaState::kSurveying: cpfa_surveying(r, s); break;
+    case CpfaState::kReturning:
+      cpfa_returning(r, s, pheromones);
+      break;
+    case CpfaState::kSurveying:
+      cpfa_surveying(r, s);
+      break;
   }
 }
 

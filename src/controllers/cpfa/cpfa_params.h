@@ -1,5 +1,6 @@
 #pragma once
-// CPFA parameters. Defaults: the evolved values shipped with CPFA-ARGoS master (cpfa-argos.md §2.1).
+// CPFA parameters. Defaults: the evolved values shipped with CPFA-ARGoS master (cpfa-argos.md
+// §2.1).
 #include "core/fields.h"
 
 namespace sf {
@@ -7,15 +8,17 @@ namespace sf {
 struct CpfaParams {
   double prob_switch_to_search = 0.504;  ///< p_s, per 0.5 s check while departing uninformed
   double prob_return_to_nest = 0.001;    ///< p_r, per 0.5 s check at a reached search target
-  double uninformed_search_variation_deg = 7.0;  ///< omega, turn sigma of the correlated random walk
-  double rate_informed_search_decay = 0.28;      ///< lambda_id, per informed step
-  double rate_site_fidelity = 4.27;              ///< lambda_sf, Poisson rate
-  double rate_laying_pheromone = 3.75;           ///< lambda_lp, Poisson rate
-  double rate_pheromone_decay = 0.03;            ///< lambda_pd, per simulated second
-  double search_step_m = 0.08;                   ///< SearchStepSize
-  double food_detection_radius_m = 0.13;         ///< FoodDistanceTolerance
-  double density_radius_m = 0.28284271247461906; ///< sqrt(2 * (4 r)^2): resources counted at a pickup
-  double pheromone_threshold = 0.001;            ///< pheromones at or below this weight are pruned
+  double uninformed_search_variation_deg =
+      7.0;                                   ///< omega, turn sigma of the correlated random walk
+  double rate_informed_search_decay = 0.28;  ///< lambda_id, per informed step
+  double rate_site_fidelity = 4.27;          ///< lambda_sf, Poisson rate
+  double rate_laying_pheromone = 3.75;       ///< lambda_lp, Poisson rate
+  double rate_pheromone_decay = 0.03;        ///< lambda_pd, per simulated second
+  double search_step_m = 0.08;               ///< SearchStepSize
+  double food_detection_radius_m = 0.13;     ///< FoodDistanceTolerance
+  double density_radius_m =
+      0.28284271247461906;             ///< sqrt(2 * (4 r)^2): resources counted at a pickup
+  double pheromone_threshold = 0.001;  ///< pheromones at or below this weight are pruned
   /// Reference quirk: SEARCHING compares a squared distance with the linear 0.05 m tolerance, so a
   /// search target counts as reached within sqrt(0.05) = 0.224 m.
   bool squared_reached_quirk = true;

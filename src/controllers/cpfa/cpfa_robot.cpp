@@ -24,10 +24,18 @@ void cpfa_random_departure(CpfaRobot& r, const CpfaStep& s) {
   const double along = r.rng.uniform(-h, h);
   Vec2 target;
   switch (r.rng.below(4)) {
-    case 0: target = {along, h}; break;   // north
-    case 1: target = {along, -h}; break;  // south
-    case 2: target = {h, along}; break;   // east
-    default: target = {-h, along}; break; // west
+    case 0:
+      target = {along, h};
+      break;  // north
+    case 1:
+      target = {along, -h};
+      break;  // south
+    case 2:
+      target = {h, along};
+      break;  // east
+    default:
+      target = {-h, along};
+      break;  // west
   }
   s.out.go_to(target, /*to_nest=*/true);  // the reference sets the nest flag: no noise
   r.informed = false;
@@ -86,8 +94,8 @@ void cpfa_uninformed_step(CpfaRobot& r, const CpfaStep& s) {
 void cpfa_informed_step(CpfaRobot& r, const CpfaStep& s) {
   const CpfaParams& p = *s.k.params;
   const double t = static_cast<double>(r.search_time++);
-  const double sigma = s.k.omega_rad + (4.0 * kPi - s.k.omega_rad) *
-                                           std::exp(-p.rate_informed_search_decay * t);
+  const double sigma =
+      s.k.omega_rad + (4.0 * kPi - s.k.omega_rad) * std::exp(-p.rate_informed_search_decay * t);
   s.out.go_to(step_target(s, wrap_pi(r.rng.normal(0.0, sigma))), false);
 }
 
@@ -118,8 +126,8 @@ void cpfa_surveying(CpfaRobot& r, const CpfaStep& s) {
 
 void cpfa_deliver(CpfaRobot& r, const CpfaStep& s, PheromoneList& pheromones) {
   const CpfaParams& p = *s.k.params;
-  const double lay_probability = poisson_cdf(static_cast<double>(r.resource_density),
-                                             p.rate_laying_pheromone);
+  const double lay_probability =
+      poisson_cdf(static_cast<double>(r.resource_density), p.rate_laying_pheromone);
   s.out.deliver = true;
   r.holding_food = false;
   if (r.rng.uniform01() < lay_probability && r.update_fidelity) {

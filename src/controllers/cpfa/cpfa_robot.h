@@ -20,10 +20,10 @@ inline constexpr std::array<std::string_view, 4> kCpfaStateNames = {"departing",
 
 struct CpfaRobot {
   CpfaState state = CpfaState::kDeparting;
-  bool informed = false;             ///< trip to a remembered site or pheromone; persists across trips
+  bool informed = false;  ///< trip to a remembered site or pheromone; persists across trips
   bool holding_food = false;
   bool using_site_fidelity = false;
-  bool update_fidelity = false;      ///< last trip ended with a pickup
+  bool update_fidelity = false;        ///< last trip ended with a pickup
   Vec2 site_fidelity{1000.0, 1000.0};  ///< robot position at the last pickup
   std::int64_t resource_density = 0;   ///< k: resources seen around the last pickup
   std::int64_t search_time = 0;        ///< informed-search steps taken
@@ -34,10 +34,10 @@ struct CpfaRobot {
 /// Values derived once per run from the parameters.
 struct CpfaConstants {
   const CpfaParams* params = nullptr;
-  double omega_rad = 0.0;             ///< uninformed turn sigma
-  double forage_half_m = 0.0;         ///< random departures aim at this square's edge
-  double target_tolerance_m = 0.05;   ///< TargetDistanceTolerance
-  double angle_tolerance_rad = 0.1;   ///< TargetAngleTolerance (survey alignment)
+  double omega_rad = 0.0;            ///< uninformed turn sigma
+  double forage_half_m = 0.0;        ///< random departures aim at this square's edge
+  double target_tolerance_m = 0.05;  ///< TargetDistanceTolerance
+  double angle_tolerance_rad = 0.1;  ///< TargetAngleTolerance (survey alignment)
 };
 
 /// One call's inputs and outputs.

@@ -17,7 +17,8 @@ struct Pheromone {
 
 class PheromoneList {
  public:
-  PheromoneList(double decay_per_s, double threshold) : decay_per_s_(decay_per_s), threshold_(threshold) {}
+  PheromoneList(double decay_per_s, double threshold)
+      : decay_per_s_(decay_per_s), threshold_(threshold) {}
 
   void lay(Vec2 position, double created_s) { items_.push_back({position, created_s, 1.0}); }
   /// w = exp(-decay * (now - created)); drops pheromones at or below the threshold.
