@@ -129,9 +129,37 @@ void mover_stop(MoverState& m) {
   m.pending_pop = false;
 }
 
+void mover_expire(MoverState& m, const MoverConstants& c) {
+  // Stop() without a zero command, so the robot coasts one more tick.
+  const bool turning = m.current != Primitive::kForward;
+  if (!(turning ? c.params->coast_tick_turns : c.params->coast_tick)) m.command = {};
+  m.current = Primitive::kStop;
+}
+
+void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad) {
+  m.command = {};
+  push(m, plan(m, c, position, heading_rad));
+  m.pending_pop = true;
+  if (c.params->idle_ticks_between_primitives < 2) mover_pop(m, c);  // plan and pop in one tick
+}
+
+void mover_pop(MoverState& m, const MoverConstants& c) {
+  m.command = {};
+  if (m.queue_size == 0) {  // only reachable via a cleared queue
+    m.pending_pop = false;
+    return;
+  }
+  const PlannedPrimitive next = m.queue[--m.queue_size];
+  m.pending_pop = m.queue_size > 0;
+  if (next.kind == Primitive::kStop || next.ticks <= 0) return;
+  start(m, next);
+  if (c.params->idle_ticks_between_primitives >= 1) return;
+  --m.ticks_left;
+  m.command = speeds_of(m.current, c);
+}
+
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
                         Vec2 obstacle_vector) {
-  const MotionParams& p = *c.params;
   if (avoid_collision(m, c, obstacle_vector)) {
     m.ticks_left--;  // the turn runs from this tick on
     m.command = speeds_of(m.current, c);
@@ -142,32 +170,15 @@ void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, d
       --m.ticks_left;
       m.command = speeds_of(m.current, c);
     } else {
-      // Expiry tick: Stop() without a zero command, so the robot coasts one more tick.
-      const bool turning = m.current != Primitive::kForward;
-      if (!(turning ? p.coast_tick_turns : p.coast_tick)) m.command = {};
-      m.current = Primitive::kStop;
+      mover_expire(m, c);
     }
     return;
   }
   // Stopped: plan, then pop; each takes a zero-command tick in the reference.
-  const std::int64_t idle_ticks = p.idle_ticks_between_primitives;
-  m.command = {};
-  if (!m.pending_pop && m.queue_size == 0) {
-    push(m, plan(m, c, position, heading_rad));
-    m.pending_pop = true;
-    if (idle_ticks >= 2) return;
-  }
-  if (m.queue_size == 0) {  // only reachable via a cleared queue
-    m.pending_pop = false;
-    return;
-  }
-  const PlannedPrimitive next = m.queue[--m.queue_size];
-  m.pending_pop = m.queue_size > 0;
-  if (next.kind == Primitive::kStop || next.ticks <= 0) return;
-  start(m, next);
-  if (idle_ticks >= 1) return;
-  --m.ticks_left;
-  m.command = speeds_of(m.current, c);
+  if (mover_needs_plan(m))
+    mover_plan(m, c, position, heading_rad);
+  else
+    mover_pop(m, c);
 }
 
 }  // namespace sf

@@ -57,6 +57,18 @@ void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool 
                       Vec2 position, Rng& noise_rng);
 /// Stop(): cancels the running primitive and the queue.
 void mover_stop(MoverState& m);
+// The phases of a tick without an obstacle, for callers that sort robots by phase (so that
+// each phase runs as a batch, without unpredictable branches). mover_step_general composes them.
+/// The running primitive's expiry tick (current != kStop, no ticks left).
+void mover_expire(MoverState& m, const MoverConstants& c);
+/// Stopped and nothing queued: SetNextMovement's plan (and the pop too, with fewer than two
+/// idle ticks between primitives).
+void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad);
+/// Stopped with a planned primitive waiting: pops and starts it.
+void mover_pop(MoverState& m, const MoverConstants& c);
+/// Which of mover_plan / mover_pop a stopped mover needs.
+inline bool mover_needs_plan(const MoverState& m) { return !m.pending_pop & (m.queue_size == 0); }
+
 /// mover_step for every tick but the common one (handled inline below).
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
                         Vec2 obstacle_vector);

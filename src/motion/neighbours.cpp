@@ -48,6 +48,26 @@ void NeighbourList::build_sweep(std::span<const Vec2> positions, double radius_m
   build_adjacency(n);
 }
 
+void ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positions,
+                       double radius_sq_m2) {
+  const auto n = static_cast<std::uint32_t>(positions.size());
+  count_.assign(n, 0);
+  ids_.resize(static_cast<std::size_t>(n) * kCapacity);
+  // Pairs come sorted by (i, j), so appending in pair order leaves every list ascending: a
+  // robot r meets its smaller neighbours in the blocks of pairs (i, r) before its own block.
+  // Branch-free: always write (into the last slot once full), advance when within reach.
+  const auto append = [&](std::uint32_t robot, std::uint32_t other, std::uint32_t within) {
+    ids_[robot * kCapacity + std::min(count_[robot], kCapacity - 1)] = other;
+    count_[robot] += within;
+  };
+  for (const auto& [i, j] : wider.pairs()) {
+    const auto within =
+        static_cast<std::uint32_t>(distance_sq(positions[i], positions[j]) <= radius_sq_m2);
+    append(i, j, within);
+    append(j, i, within);
+  }
+}
+
 void NeighbourList::build_adjacency(std::uint32_t n) {
   start_.assign(n + 1, 0);
   for (const auto& [i, j] : pairs_) ++start_[i + 1], ++start_[j + 1];

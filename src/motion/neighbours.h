@@ -37,4 +37,27 @@ class NeighbourList {
   std::vector<std::uint32_t> x_order_;  ///< robot ids by x, kept between builds
 };
 
+/// Per robot, the robots within a radius (ascending), filtered each tick from a wider
+/// NeighbourList such as a Verlet list: a robot's list is a slice of one fixed table, so a
+/// build allocates nothing and costs one pass over the pairs. A robot with more than
+/// kCapacity such neighbours (a transient pile-up) gets its whole wider list instead, which
+/// users filter by distance anyway.
+class ReachLists {
+ public:
+  static constexpr std::uint32_t kCapacity = 12;
+
+  void build(const NeighbourList& wider, std::span<const Vec2> positions, double radius_sq_m2);
+  bool any(std::uint32_t i) const { return count_[i] != 0; }
+  /// Robots within the radius of i, ascending (or, past kCapacity, all of wider.of(i)).
+  std::span<const std::uint32_t> of(std::uint32_t i, const NeighbourList& wider) const {
+    if (count_[i] > kCapacity) [[unlikely]]
+      return wider.of(i);
+    return {ids_.data() + i * kCapacity, count_[i]};
+  }
+
+ private:
+  std::vector<std::uint32_t> count_;
+  std::vector<std::uint32_t> ids_;  ///< kCapacity slots per robot
+};
+
 }  // namespace sf

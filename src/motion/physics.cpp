@@ -174,13 +174,14 @@ ProximityRing::ProximityRing(double radius_m, double range_m)
 }
 
 Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
-                                     Vec2 heading_dir, const NeighbourList& near) const {
+                                     Vec2 heading_dir,
+                                     std::span<const std::uint32_t> others) const {
   const Vec2 self = positions[robot];
   const double c = heading_dir.x, s = heading_dir.y;
   const auto& directions = sensor_directions();
   std::array<double, kSensors> readings;  // valid where `seen` has the bit
   std::uint32_t seen = 0;
-  for (const std::uint32_t j : near.of(robot)) {
+  for (const std::uint32_t j : others) {
     const Vec2 delta = positions[j] - self;
     const double centre_norm_sq = delta.norm_sq();
     if (centre_norm_sq > reach_sq_m2_) continue;

@@ -55,7 +55,13 @@ class ProximityRing {
   /// robot frame (x = forward). Zero when nothing is in range. `near` must hold every robot
   /// within 2 radius_m + range_m of `robot` (it may hold more).
   Vec2 collision_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
-                        const NeighbourList& near) const;
+                        const NeighbourList& near) const {
+    return collision_vector(robot, positions, heading_dir, near.of(robot));
+  }
+  /// The same from the candidate robots `others` (any order gives the same result only if
+  /// ascending: the readings are summed sensor by sensor, but each is the max over others).
+  Vec2 collision_vector(std::uint32_t robot, std::span<const Vec2> positions, Vec2 heading_dir,
+                        std::span<const std::uint32_t> others) const;
 
   /// Squared centre distance beyond which another body cannot be sensed.
   double reach_sq_m2() const { return reach_sq_m2_; }

@@ -51,9 +51,10 @@ WorldState::WorldState(const SimConfig& config)
   right_mps.assign(n, 0.0);
   movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
   carried.assign(n, -1);
-  sensing_.assign(n, 0);
   sensing_movers_.assign(n, 0);
-  between_movers_.assign(n, 0);
+  expiring_movers_.assign(n, 0);
+  planning_movers_.assign(n, 0);
+  popping_movers_.assign(n, 0);
   // Cells no smaller than a proximity query, and no more than about four per robot, so a
   // small swarm does not pay for clearing thousands of empty cells every tick.
   neighbour_radius_m_ =
@@ -100,7 +101,7 @@ void WorldState::move_robots() {
   if (neighbours_stale()) find_neighbours();
   resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
                    kContactIterations);
-  mark_sensing_robots();
+  in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2());
 }
 
 void WorldState::apply_command(std::uint32_t robot, const Command& command,
@@ -125,44 +126,43 @@ void WorldState::apply_command(std::uint32_t robot, const Command& command,
                      positions[robot], motion_rng_);
 }
 
-void WorldState::mark_sensing_robots() {
-  std::fill(sensing_.begin(), sensing_.end(), std::uint8_t{0});
-  const double reach_sq = proximity_ring_.reach_sq_m2();
-  for (const auto& [i, j] : neighbours_.pairs()) {
-    const auto in_reach =
-        static_cast<std::uint8_t>(distance_sq(positions[i], positions[j]) <= reach_sq);
-    sensing_[i] |= in_reach;
-    sensing_[j] |= in_reach;
-  }
-}
-
 void WorldState::step_movers(const MoverConstants& mover) {
   // Most robots, most ticks: nothing within proximity reach and a primitive still running,
   // which only counts down. That case is done here for all robots without a branch (which
-  // robot takes it is as good as random to a branch predictor). The others go to two lists,
-  // stepped in full after: robots that sense a neighbour, and robots between primitives.
-  std::uint32_t sensing = 0, between = 0;
+  // robot takes it is as good as random to a branch predictor). The others go to lists by
+  // phase, stepped after: robots between primitives (expiring, planning, popping: exactly
+  // mover_step_general's paths without an obstacle) and robots that sense a neighbour.
+  std::uint32_t sensing = 0, expiring = 0, planning = 0, popping = 0;
   for (std::uint32_t i = 0; i < robot_count(); ++i) {
     MoverState& m = movers[i];
-    const bool senses = sensing_[i] != 0;
-    const bool running = (m.current != Primitive::kStop) & (m.ticks_left > 0);
+    const bool senses = in_reach_.any(i);
+    const bool stopped = m.current == Primitive::kStop;
+    const bool running = !stopped & (m.ticks_left > 0);
     const bool quiet = !senses & running;
     m.ticks_left -= quiet;
     const WheelCommand keep_or_run[2] = {m.command, mover.speeds[static_cast<int>(m.current)]};
     m.command = keep_or_run[quiet];
+    // Branch-free appends: each list holds the robots of one phase.
+    const bool needs_plan = mover_needs_plan(m);
     sensing_movers_[sensing] = i;
     sensing += senses;
-    between_movers_[between] = i;
-    between += !senses & !running;
+    expiring_movers_[expiring] = i;
+    expiring += !senses & !stopped & !running;
+    planning_movers_[planning] = i;
+    planning += !senses & stopped & needs_plan;
+    popping_movers_[popping] = i;
+    popping += !senses & stopped & !needs_plan;
   }
-  for (std::uint32_t k = 0; k < between; ++k) {
-    const std::uint32_t i = between_movers_[k];
-    mover_step_general(movers[i], mover, positions[i], headings_rad[i], Vec2{});
+  for (std::uint32_t k = 0; k < expiring; ++k) mover_expire(movers[expiring_movers_[k]], mover);
+  for (std::uint32_t k = 0; k < planning; ++k) {
+    const std::uint32_t i = planning_movers_[k];
+    mover_plan(movers[i], mover, positions[i], headings_rad[i]);
   }
+  for (std::uint32_t k = 0; k < popping; ++k) mover_pop(movers[popping_movers_[k]], mover);
   for (std::uint32_t k = 0; k < sensing; ++k) {
     const std::uint32_t i = sensing_movers_[k];
-    const Vec2 obstacle =
-        proximity_ring_.collision_vector(i, positions, heading_dirs[i], neighbours_);
+    const Vec2 obstacle = proximity_ring_.collision_vector(i, positions, heading_dirs[i],
+                                                           in_reach_.of(i, neighbours_));
     mover_step(movers[i], mover, positions[i], headings_rad[i], obstacle);
   }
   for (std::uint32_t i = 0; i < robot_count(); ++i) {

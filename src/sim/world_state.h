@@ -43,8 +43,9 @@ class WorldState {
   void step_movers(const MoverConstants& mover);
   /// CPFA collision vector of the proximity ring (robot frame).
   Vec2 proximity(std::uint32_t robot) const {
-    if (!sensing_[robot]) return {};  // most robots, most ticks
-    return proximity_ring_.collision_vector(robot, positions, heading_dirs[robot], neighbours_);
+    if (!in_reach_.any(robot)) return {};  // most robots, most ticks
+    return proximity_ring_.collision_vector(robot, positions, heading_dirs[robot],
+                                            in_reach_.of(robot, neighbours_));
   }
 
   SceneInfo scene_info() const;
@@ -72,8 +73,6 @@ class WorldState {
  private:
   /// True once some robot has moved half the Verlet skin since the list was built.
   bool neighbours_stale() const;
-  /// Sets sensing_ from the neighbour pairs, once positions are final for the tick.
-  void mark_sensing_robots();
   void apply_command(std::uint32_t robot, const Command& command, const MoverConstants& mover);
   void find_neighbours();
 
@@ -83,9 +82,11 @@ class WorldState {
   UniformGrid robot_grid_;
   NeighbourList neighbours_;            ///< pairs within proximity reach, rebuilt each tick
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
-  std::vector<std::uint8_t> sensing_;   ///< 1: another robot within proximity reach this tick
-  std::vector<std::uint32_t> sensing_movers_;  ///< step_movers scratch
-  std::vector<std::uint32_t> between_movers_;  ///< step_movers scratch
+  ReachLists in_reach_;  ///< robots within proximity reach, after this tick's contacts
+  std::vector<std::uint32_t> sensing_movers_;   ///< step_movers scratch
+  std::vector<std::uint32_t> expiring_movers_;  ///< step_movers scratch
+  std::vector<std::uint32_t> planning_movers_;  ///< step_movers scratch
+  std::vector<std::uint32_t> popping_movers_;   ///< step_movers scratch
   ProximityRing proximity_ring_;
   TurnIncrement turn_increment_;
   GridBounds robot_bounds_;
