@@ -52,12 +52,13 @@ void ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positio
                        double radius_sq_m2) {
   const auto n = static_cast<std::uint32_t>(positions.size());
   count_.assign(n, 0);
-  ids_.resize(static_cast<std::size_t>(n) * kCapacity);
+  ids_.resize(static_cast<std::size_t>(n) * kStride);
   // Pairs come sorted by (i, j), so appending in pair order leaves every list ascending: a
   // robot r meets its smaller neighbours in the blocks of pairs (i, r) before its own block.
-  // Branch-free: always write (into the last slot once full), advance when within reach.
+  // Branch-free: always write, advance only when within reach. A full list writes into its
+  // spare slot, past the kCapacity kept ones.
   const auto append = [&](std::uint32_t robot, std::uint32_t other, std::uint32_t within) {
-    ids_[robot * kCapacity + std::min(count_[robot], kCapacity - 1)] = other;
+    ids_[robot * kStride + std::min(count_[robot], kCapacity)] = other;
     count_[robot] += within;
   };
   for (const auto& [i, j] : wider.pairs()) {

@@ -52,12 +52,13 @@ class ReachLists {
   std::span<const std::uint32_t> of(std::uint32_t i, const NeighbourList& wider) const {
     if (count_[i] > kCapacity) [[unlikely]]
       return wider.of(i);
-    return {ids_.data() + i * kCapacity, count_[i]};
+    return {ids_.data() + i * kStride, count_[i]};
   }
 
  private:
+  static constexpr std::uint32_t kStride = kCapacity + 1;  ///< kCapacity slots and a spare
   std::vector<std::uint32_t> count_;
-  std::vector<std::uint32_t> ids_;  ///< kCapacity slots per robot
+  std::vector<std::uint32_t> ids_;  ///< kStride slots per robot
 };
 
 }  // namespace sf

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -80,6 +81,37 @@ TEST(Physics, SweepNeighboursEqualGridNeighbours) {
     ASSERT_EQ(sweep.pairs().size(), grid_list.pairs().size());
     for (size_t k = 0; k < sweep.pairs().size(); ++k)
       EXPECT_EQ(sweep.pairs()[k], grid_list.pairs()[k]);
+  }
+}
+
+TEST(Physics, ReachListsHoldExactlyTheRobotsWithinReachAscending) {
+  Rng rng(15);
+  for (const double spread : {3.0, 0.6}) {  // sparse, then a pile-up past the capacity
+    std::vector<Vec2> p;
+    for (int i = 0; i < 120; ++i)
+      p.push_back({rng.uniform(-spread, spread), rng.uniform(-spread, spread)});
+    UniformGrid g;
+    g.rebuild(p, 0.52, {{-7, -7}, {7, 7}});
+    NeighbourList wider;
+    wider.build(p, g, 0.52);
+    ReachLists reach;
+    const double reach_sq = 0.27 * 0.27;
+    reach.build(wider, p, reach_sq);
+    bool overflowed = false;
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      std::vector<std::uint32_t> expected, got;
+      for (std::uint32_t j = 0; j < p.size(); ++j)
+        if (j != i && distance_sq(p[i], p[j]) <= reach_sq) expected.push_back(j);
+      for (const std::uint32_t j : reach.of(i, wider))
+        if (distance_sq(p[i], p[j]) <= reach_sq) got.push_back(j);  // past capacity: wider list
+      overflowed |= reach.of(i, wider).size() > ReachLists::kCapacity;
+      EXPECT_EQ(got, expected) << i;
+      EXPECT_EQ(reach.any(i), !expected.empty()) << i;
+      EXPECT_TRUE(std::is_sorted(reach.of(i, wider).begin(), reach.of(i, wider).end()));
+    }
+    if (spread < 1.0) {
+      EXPECT_TRUE(overflowed);
+    }
   }
 }
 
