@@ -3,6 +3,7 @@
 // turn-then-drive primitives timed by tick counting and re-planned after each one, plus
 // the foot-bot collision-avoidance manoeuvre. One MoverState per robot; free functions so
 // the hot loop stays on plain data. See docs/fidelity.md "Motion model".
+#include <cmath>
 #include <cstdint>
 
 #include "core/rng.h"
@@ -55,6 +56,13 @@ MoverConstants make_mover_constants(const MotionParams& params, double ticks_per
 /// position and an immediate 37.5 deg right turn (the reference's only wall behaviour).
 void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool heading_to_nest,
                       Vec2 position, Rng& noise_rng);
+/// True when mover_set_target would change nothing: the same nest-bound target again (as
+/// CPFA's RETURNING state sets every tick), inside the forage square, so without noise.
+inline bool mover_target_unchanged(const MoverState& m, const MoverConstants& c, Vec2 target,
+                                   bool heading_to_nest) {
+  return heading_to_nest & m.heading_to_nest & (target == m.target) &
+         (std::abs(target.x) <= c.forage_half_m) & (std::abs(target.y) <= c.forage_half_m);
+}
 /// Stop(): cancels the running primitive and the queue.
 void mover_stop(MoverState& m);
 // The phases of a tick without an obstacle, for callers that sort robots by phase (so that

@@ -62,6 +62,19 @@ double max_hit_angle_rad(double distance_m, double radius_m, double range_m) {
   return std::acos(std::clamp(cos_limit, -1.0, 1.0));
 }
 
+/// Widest angle between a sensor's ray and the bearing of a body of radius R whose centre is
+/// 0 < D < 2R away (overlapping, transient) at which the ray can meet it, an upper bound. A
+/// ray meets it either because its sensor sits inside the body (|R u - C| <= R, i.e.
+/// cos(angle) >= D / 2R) or because the body lies ahead of the sensor (D cos(angle) > R) and
+/// the ray's line passes within R of its centre (D sin(angle) <= R).
+double overlap_hit_angle_rad(double distance_m, double radius_m) {
+  const double d = distance_m;
+  const double sensor_inside = std::acos(std::min(1.0, d / (2.0 * radius_m)));
+  if (d <= radius_m) return sensor_inside;
+  const double ahead_and_crossed = std::min(std::acos(radius_m / d), std::asin(radius_m / d));
+  return std::max(sensor_inside, ahead_and_crossed);
+}
+
 /// floor(x) for x > -64, by truncation (no libm call on baseline x86-64).
 int floor_small(double x) { return static_cast<int>(x + 64.0) - 64; }
 
@@ -71,10 +84,10 @@ int floor_small(double x) { return static_cast<int>(x + 64.0) - 64; }
 /// t^2 + 2 (R - p) t + |centre|^2 - 2 R p = 0.
 double ring_ray_distance(Vec2 u, Vec2 centre, double centre_norm_sq, double radius, double range) {
   const double p = centre.dot(u);
+  const double c = centre_norm_sq - 2.0 * radius * p;
+  if (c <= 0.0) return 0.0;  // sensor inside the other body (deep overlaps: whatever it faces)
   const double b = radius - p;
   if (b >= 0.0) return -1.0;  // looking away from (or tangent to) the other body
-  const double c = centre_norm_sq - 2.0 * radius * p;
-  if (c <= 0.0) return 0.0;  // sensor inside the other body
   const double discriminant = b * b - c;
   if (discriminant < 0.0) return -1.0;
   const double t = -b - std::sqrt(discriminant);
@@ -164,13 +177,40 @@ ProximityRing::ProximityRing(double radius_m, double range_m)
       range_m_(range_m),
       contact_sq_m2_(4.0 * radius_m * radius_m),
       reach_sq_m2_((2.0 * radius_m + range_m) * (2.0 * radius_m + range_m)) {
+  const auto in_sensor_spacings = [](double half_rad) {
+    return (rad_to_deg(half_rad) + kWindowMargin_deg) / kSensorSpacing_deg;
+  };
   buckets_per_m2_ = kWindowBuckets / (reach_sq_m2_ - contact_sq_m2_);
   for (int b = 0; b < kWindowBuckets; ++b) {
     // The window narrows with distance, so a bucket's nearest edge bounds the whole bucket.
     const double nearest_m = std::sqrt(contact_sq_m2_ + b / buckets_per_m2_);
-    const double half_deg = rad_to_deg(max_hit_angle_rad(nearest_m, radius_m, range_m));
-    half_window_sensors_[b] = (half_deg + kWindowMargin_deg) / kSensorSpacing_deg;
+    half_window_sensors_[b] = in_sensor_spacings(max_hit_angle_rad(nearest_m, radius_m, range_m));
   }
+  // Overlapping bodies: the bound is decreasing from the sensor-inside term and rises, then
+  // falls (peak at D = sqrt(2) R) from the other, so a bucket's maximum is at an edge or there.
+  overlap_buckets_per_m2_ = kOverlapBuckets / contact_sq_m2_;
+  for (int b = 0; b < kOverlapBuckets; ++b) {
+    const double near_m = std::sqrt(b / overlap_buckets_per_m2_);
+    const double far_m = std::sqrt((b + 1) / overlap_buckets_per_m2_);
+    const double peak_m = std::clamp(std::sqrt(2.0) * radius_m, near_m, far_m);
+    double half_rad = kPi;  // coincident centres: every sensor may be inside the other body
+    if (near_m > 0.0)
+      half_rad =
+          std::max({overlap_hit_angle_rad(near_m, radius_m), overlap_hit_angle_rad(far_m, radius_m),
+                    overlap_hit_angle_rad(peak_m, radius_m)});
+    overlap_half_window_sensors_[b] = in_sensor_spacings(half_rad);
+  }
+}
+
+double ProximityRing::half_window_sensors(double centre_norm_sq) const {
+  if (centre_norm_sq >= contact_sq_m2_) [[likely]] {
+    const int bucket = std::min(
+        kWindowBuckets - 1, static_cast<int>((centre_norm_sq - contact_sq_m2_) * buckets_per_m2_));
+    return half_window_sensors_[bucket];
+  }
+  const int bucket =
+      std::min(kOverlapBuckets - 1, static_cast<int>(centre_norm_sq * overlap_buckets_per_m2_));
+  return overlap_half_window_sensors_[bucket];
 }
 
 Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
@@ -187,14 +227,11 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
     if (centre_norm_sq > reach_sq_m2_) continue;
     // Work in the robot frame, where the sensor origins and directions are constants.
     const Vec2 centre{c * delta.x + s * delta.y, -s * delta.x + c * delta.y};
-    // Sensors k whose direction lies within the tabulated window around the bearing; bodies
-    // that overlap (transient, D < 2R) get the whole ring.
+    // Sensors k whose direction lies within the tabulated window around the bearing (a
+    // window of 12 or more sensors each side is the whole ring).
+    const double half = half_window_sensors(centre_norm_sq);
     int first = 0, count = kSensors;
-    if (centre_norm_sq >= contact_sq_m2_) {
-      const int bucket =
-          std::min(kWindowBuckets - 1,
-                   static_cast<int>((centre_norm_sq - contact_sq_m2_) * buckets_per_m2_));
-      const double half = half_window_sensors_[bucket];
+    if (half < 0.5 * kSensors - 0.5) [[likely]] {
       const double at =
           approximate_atan2(centre.y, centre.x) * kSensorsPerRad - 0.5;  // sensor units
       first = -floor_small(half - at);                                   // ceil(at - half)

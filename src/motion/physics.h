@@ -68,6 +68,7 @@ class ProximityRing {
 
   static constexpr int kSensors = 24;
   static constexpr int kWindowBuckets = 64;
+  static constexpr int kOverlapBuckets = 32;
 
  private:
   double radius_m_;
@@ -78,6 +79,11 @@ class ProximityRing {
   /// Half-width, in sensor spacings, of the bearing window in which a ray can hit a body at
   /// squared distance in bucket b (the bucket's nearest edge, plus a margin).
   std::array<double, kWindowBuckets> half_window_sensors_;
+  /// The same for overlapping bodies, by squared distance in [0, (2 radius)^2).
+  double overlap_buckets_per_m2_;
+  std::array<double, kOverlapBuckets> overlap_half_window_sensors_;
+  /// Half-width of the window for a body at this squared centre distance.
+  double half_window_sensors(double centre_norm_sq) const;
 };
 
 /// ARGoS foot-bot proximity reading for an obstacle at distance d from the sensor.

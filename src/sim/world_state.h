@@ -35,7 +35,10 @@ class WorldState {
   void move_robots();
   /// Applies a controller command: pickup, delivery, stop, new target.
   void apply(std::uint32_t robot, const Command& command, const MoverConstants& mover) {
-    if (command.pickup >= 0 || command.deliver || command.stop || command.set_target)
+    const bool retarget =
+        command.set_target &&
+        !mover_target_unchanged(movers[robot], mover, command.target, command.heading_to_nest);
+    if (command.pickup >= 0 || command.deliver || command.stop || retarget)
       apply_command(robot, command, mover);
   }
   /// Mover phase: collision avoidance and primitives for every robot; writes the wheel

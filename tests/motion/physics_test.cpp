@@ -177,13 +177,15 @@ Vec2 all_rays_proximity(size_t robot, const std::vector<Vec2>& p, double heading
 }
 
 TEST(Physics, WindowedProximityEqualsExactAllRaysEverywhere) {
-  // Dense sampling of distance (every window bucket, both sides of each edge) and bearing
-  // (sensor directions, their midpoints and window edges), for two ranges.
+  // Dense sampling of distance (every window bucket, both sides of each edge, overlapping
+  // bodies too) and bearing (sensor directions, their midpoints and window edges), two ranges.
   Rng rng(14);
   for (const double range : {0.1, 0.05}) {
     const ProximityRing ring(kR, range);
     for (int trial = 0; trial < 20000; ++trial) {
-      const double d = rng.uniform(2 * kR, 2 * kR + range + 0.01);
+      // A quarter overlapping (down to coincident centres), the rest within and past reach.
+      const double d =
+          rng.below(4) == 0 ? rng.uniform(0.0, 2 * kR) : rng.uniform(2 * kR, 2 * kR + range + 0.01);
       const double bearing = rng.uniform(-kPi, kPi);
       const double heading =
           rng.below(4) == 0 ? deg_to_rad(15.0 * rng.below(24)) : rng.uniform(-kPi, kPi);

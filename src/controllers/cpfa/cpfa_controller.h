@@ -41,9 +41,13 @@ class CpfaController {
   CpfaController(const SimConfig& config, std::int64_t robots);
 
   void step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out);
-  /// True when step would do nothing: SEARCHING acts on half-second ticks only.
+  /// True when step would do nothing: SEARCHING, and DEPARTING to a random point
+  /// (uninformed), act on half-second ticks only.
   bool idle(std::uint32_t robot, const TickClock& clock) const {
-    return (robots_[robot].state == CpfaState::kSearching) & !clock.decision_tick();
+    const CpfaRobot& r = robots_[robot];
+    const bool half_second_only =
+        (r.state == CpfaState::kSearching) | ((r.state == CpfaState::kDeparting) & !r.informed);
+    return half_second_only & !clock.decision_tick();
   }
   std::uint8_t state_index(std::uint32_t robot) const {
     return static_cast<std::uint8_t>(robots_[robot].state);
