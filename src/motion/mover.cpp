@@ -12,10 +12,6 @@ namespace {
 // (0.08 m at 16 cm/s and 16 tps = 8 ticks) from rounding up by floating-point noise.
 constexpr double kCeilEpsilon = 1e-9;
 
-WheelCommand speeds_of(Primitive p, const MoverConstants& c) {
-  return c.speeds[static_cast<int>(p)];
-}
-
 void push(MoverState& m, PlannedPrimitive p) {
   if (m.queue_size < 2) m.queue[m.queue_size++] = p;
 }
@@ -132,19 +128,19 @@ void mover_stop(MoverState& m) {
 void mover_expire(MoverState& m, const MoverConstants& c) {
   // Stop() without a zero command, so the robot coasts one more tick.
   const bool turning = m.current != Primitive::kForward;
-  if (!(turning ? c.params->coast_tick_turns : c.params->coast_tick)) m.command = {};
+  if (!(turning ? c.params->coast_tick_turns : c.params->coast_tick)) m.wheels = Primitive::kStop;
   m.current = Primitive::kStop;
 }
 
 void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad) {
-  m.command = {};
+  m.wheels = Primitive::kStop;
   push(m, plan(m, c, position, heading_rad));
   m.pending_pop = true;
   if (c.params->idle_ticks_between_primitives < 2) mover_pop(m, c);  // plan and pop in one tick
 }
 
 void mover_pop(MoverState& m, const MoverConstants& c) {
-  m.command = {};
+  m.wheels = Primitive::kStop;
   if (m.queue_size == 0) {  // only reachable via a cleared queue
     m.pending_pop = false;
     return;
@@ -155,20 +151,20 @@ void mover_pop(MoverState& m, const MoverConstants& c) {
   start(m, next);
   if (c.params->idle_ticks_between_primitives >= 1) return;
   --m.ticks_left;
-  m.command = speeds_of(m.current, c);
+  m.wheels = m.current;
 }
 
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
                         Vec2 obstacle_vector) {
   if (avoid_collision(m, c, obstacle_vector)) {
     m.ticks_left--;  // the turn runs from this tick on
-    m.command = speeds_of(m.current, c);
+    m.wheels = m.current;
     return;
   }
   if (m.current != Primitive::kStop) {
     if (m.ticks_left > 0) {
       --m.ticks_left;
-      m.command = speeds_of(m.current, c);
+      m.wheels = m.current;
     } else {
       mover_expire(m, c);
     }

@@ -32,7 +32,9 @@ struct MoverState {
   bool pending_pop = false;     ///< a planned primitive waits to be popped next tick
   PlannedPrimitive queue[2];    ///< LIFO stack, as the reference's movement stack
   std::int32_t queue_size = 0;
-  WheelCommand command;         ///< wheel speeds produced this tick, applied next tick
+  /// Whose wheel speeds this tick produced, applied next tick (MoverConstants::speeds): a
+  /// primitive's, kept for its coast tick, or kStop for standing still.
+  Primitive wheels = Primitive::kStop;
   std::int64_t collisions = 0;  ///< avoidance manoeuvres started
 };
 
@@ -81,17 +83,22 @@ inline bool mover_needs_plan(const MoverState& m) { return !m.pending_pop & (m.q
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
                         Vec2 obstacle_vector);
 /// One tick of Move(): collision avoidance from the proximity vector (robot frame), then the
-/// running primitive or the planner. Writes m.command.
+/// running primitive or the planner. Writes m.wheels.
 inline void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
                        Vec2 obstacle_vector) {
   // Most ticks: nothing in sight and a primitive still running.
   if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0 && m.current != Primitive::kStop &&
       m.ticks_left > 0) {
     --m.ticks_left;
-    m.command = c.speeds[static_cast<int>(m.current)];
+    m.wheels = m.current;
     return;
   }
   mover_step_general(m, c, position, heading_rad, obstacle_vector);
+}
+
+/// The wheel speeds the mover produced this tick.
+inline WheelCommand mover_wheels(const MoverState& m, const MoverConstants& c) {
+  return c.speeds[static_cast<int>(m.wheels)];
 }
 
 /// Ticks a primitive runs for, before its expiry tick (reference rounding).

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/angle.h"
 
@@ -101,47 +102,43 @@ double proximity_reading(double distance_m) {
   return kReadingScale / (distance_m + kReadingOffset_m);
 }
 
-TurnIncrement::Rotation TurnIncrement::rotation(double increment_rad) {
-  const double magnitude = std::abs(increment_rad);
-  // Zero for a drive (magnitude 0) and for a turn at the cached increment: one branch, not
-  // taken after the first turn. (Two tests would leave one that drives and turns, interleaved
-  // across robots, make unpredictable.) The values depend only on the magnitude, never on
-  // what was cached before.
-  if (magnitude * (magnitude - angle_rad_) != 0.0) [[unlikely]] {
-    angle_rad_ = magnitude;
-    cos_ = std::cos(magnitude);
-    sin_ = std::sin(magnitude);
+TickMotion tick_motion(WheelCommand wheels, double dt_s, double wheel_base_m) {
+  const double v = 0.5 * (wheels.left_mps + wheels.right_mps);
+  const double step = (wheels.right_mps - wheels.left_mps) * (dt_s / wheel_base_m);
+  if (v != 0.0 && step != 0.0)
+    throw std::invalid_argument("tick_motion: wheel speeds that both drive and turn");
+  TickMotion m;
+  m.advance_m = v * dt_s;
+  m.heading_step_rad = step;
+  if (step != 0.0) {
+    m.cos_step = std::cos(std::abs(step));
+    m.sin_step = std::copysign(std::sin(std::abs(step)), step);
   }
-  // Arithmetic, not selects (GCC turns those into branches): sign in {-1, 0, 1}, and for
-  // sign 0 the identity exactly. 1 + (cos - 1) == cos exactly for cos >= 0.5 (Sterbenz),
-  // i.e. for any increment below 60 degrees per tick.
-  const double sign = static_cast<double>((increment_rad > 0.0) - (increment_rad < 0.0));
-  return {1.0 + (cos_ - 1.0) * std::abs(sign), sin_ * sign};
+  return m;
 }
 
-void integrate_differential_drive(std::span<Vec2> positions, std::span<double> headings_rad,
-                                  std::span<Vec2> heading_dirs, std::span<const double> left_mps,
-                                  std::span<const double> right_mps, double dt_s,
-                                  double wheel_base_m, TurnIncrement& turn) {
-  const double dt_per_wheel_base = dt_s / wheel_base_m;
+std::array<TickMotion, 4> make_tick_motions(const MoverConstants& mover, double dt_s,
+                                            double wheel_base_m) {
+  std::array<TickMotion, 4> motions;
+  for (size_t k = 0; k < motions.size(); ++k)
+    motions[k] = tick_motion(mover.speeds[k], dt_s, wheel_base_m);
+  return motions;
+}
+
+void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_rad,
+                          std::span<Vec2> heading_dirs, std::span<const MoverState> movers,
+                          const std::array<TickMotion, 4>& motions) {
   for (size_t i = 0; i < positions.size(); ++i) {
-    const double v = 0.5 * (left_mps[i] + right_mps[i]);
-    const double heading_step_rad = (right_mps[i] - left_mps[i]) * dt_per_wheel_base;
-    if (v * heading_step_rad != 0.0) [[unlikely]] {  // turning and driving: not a primitive
-      positions[i] += Vec2::from_polar(v * dt_s, headings_rad[i] + 0.5 * heading_step_rad);
-      headings_rad[i] = wrap_pi_near(headings_rad[i] + heading_step_rad);
-      heading_dirs[i] = Vec2::from_polar(1.0, headings_rad[i]);
-      continue;
-    }
-    // A pure drive (step 0: the rotation is the identity, exactly) or a pure turn (v = 0: the
-    // position does not move, exactly), without branching on which. A turn rotates the cached
-    // direction rather than recompute it; it stays within ~1e-13 rad of headings_rad over a
+    // No branch on drive or turn (robots interleave them unpredictably): a drive's rotation is
+    // the identity and a turn's advance is 0, both exactly. A turn rotates the cached heading
+    // vector rather than recompute it from the angle; the two stay within ~1e-13 rad over a
     // run (rounding only), far below any tolerance.
+    const TickMotion& m = motions[static_cast<size_t>(movers[i].wheels)];
     const Vec2 dir = heading_dirs[i];
-    positions[i] += dir * (v * dt_s);
-    headings_rad[i] = wrap_pi_near(headings_rad[i] + heading_step_rad);
-    const auto [c, s] = turn.rotation(heading_step_rad);
-    heading_dirs[i] = {c * dir.x - s * dir.y, s * dir.x + c * dir.y};
+    positions[i] += dir * m.advance_m;
+    headings_rad[i] = wrap_pi_near(headings_rad[i] + m.heading_step_rad);
+    heading_dirs[i] = {m.cos_step * dir.x - m.sin_step * dir.y,
+                       m.sin_step * dir.x + m.cos_step * dir.y};
   }
 }
 

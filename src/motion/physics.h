@@ -1,41 +1,37 @@
 #pragma once
-// Foot-bot body physics on plain arrays: differential-drive kinematics, robot-robot and
-// robot-arena contact resolution, and the 24-ray IR proximity ring.
+// Foot-bot body physics on plain arrays: differential-drive kinematics of the mover's
+// primitives, robot-robot and robot-arena contact resolution, and the 24-ray IR proximity ring.
 #include <array>
 #include <cstdint>
 #include <span>
 
 #include "core/vec2.h"
+#include "motion/mover.h"
 #include "motion/neighbours.h"
 
 namespace sf {
 
-/// cos and sin of the last turn-on-the-spot increment: every robot turns at the same wheel
-/// speed, so a run needs one sincos rather than one per turning robot-tick. Left and right
-/// turns share it.
-class TurnIncrement {
- public:
-  struct Rotation {
-    double cos_angle;
-    double sin_angle;
-  };
-  /// The rotation by increment_rad; exactly the identity for 0.
-  Rotation rotation(double increment_rad);
-
- private:
-  double angle_rad_ = 0.0;
-  double cos_ = 1.0;
-  double sin_ = 0.0;
+/// What one tick of a constant wheel command does to a body: drive advance_m along the
+/// heading, turn by heading_step_rad, and rotate the heading vector by (cos_step, sin_step).
+/// The mover's primitives are pure drives or pure turns, which the mid-point rule integrates
+/// exactly; a drive's rotation is the identity.
+struct TickMotion {
+  double advance_m = 0.0;
+  double heading_step_rad = 0.0;
+  double cos_step = 1.0;
+  double sin_step = 0.0;
 };
+/// Throws std::invalid_argument for wheel speeds that both drive and turn.
+TickMotion tick_motion(WheelCommand wheels, double dt_s, double wheel_base_m);
+/// tick_motion of each primitive's wheel speeds, indexed by Primitive.
+std::array<TickMotion, 4> make_tick_motions(const MoverConstants& mover, double dt_s,
+                                            double wheel_base_m);
 
-/// Integrates wheel speeds over dt. Primitives are pure turns or pure drives, for which the
-/// mid-point heading update is exact.
-/// `heading_dirs` caches (cos, sin) of each heading: a drive reuses it, a turn on the spot
-/// rotates it by the turn increment (within rounding of recomputing it from the heading).
-void integrate_differential_drive(std::span<Vec2> positions, std::span<double> headings_rad,
-                                  std::span<Vec2> heading_dirs, std::span<const double> left_mps,
-                                  std::span<const double> right_mps, double dt_s,
-                                  double wheel_base_m, TurnIncrement& turn);
+/// Integrates one tick of every robot's mover output (MoverState::wheels). `heading_dirs`
+/// caches (cos, sin) of each heading: a drive reuses it, a turn rotates it.
+void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_rad,
+                          std::span<Vec2> heading_dirs, std::span<const MoverState> movers,
+                          const std::array<TickMotion, 4>& motions);
 
 /// Pushes overlapping discs apart (half the overlap each, lower id first) and keeps every
 /// robot inside the arena square [-half, half]^2. `near` must hold every pair that can

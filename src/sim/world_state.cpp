@@ -30,6 +30,10 @@ WorldState::WorldState(const SimConfig& config)
       nest_radius_sq_(kNestRadius_m * kNestRadius_m),
       dt_s_(config.run.dt_s()),
       proximity_ring_(kRobotRadius_m, config.motion.proximity_range_m),
+      tick_motions_(make_tick_motions(
+          make_mover_constants(config.motion, static_cast<double>(config.run.ticks_per_second),
+                               config.arena.forage_half_m()),
+          config.run.dt_s(), kWheelBase_m)),
       motion_rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kMotion) {
   clock.ticks_per_second = config.run.ticks_per_second;
   const auto seed = static_cast<std::uint64_t>(config.run.seed);
@@ -47,8 +51,6 @@ WorldState::WorldState(const SimConfig& config)
     heading_dirs.push_back(Vec2::from_polar(1.0, pose.heading_rad));
   }
   const size_t n = positions.size();
-  left_mps.assign(n, 0.0);
-  right_mps.assign(n, 0.0);
   movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
   carried.assign(n, -1);
   sensing_movers_.assign(n, 0);
@@ -96,8 +98,7 @@ void WorldState::advance_clock() {
 }
 
 void WorldState::move_robots() {
-  integrate_differential_drive(positions, headings_rad, heading_dirs, left_mps, right_mps, dt_s_,
-                               kWheelBase_m, turn_increment_);
+  integrate_primitives(positions, headings_rad, heading_dirs, movers, tick_motions_);
   if (neighbours_stale()) find_neighbours();
   resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
                    kContactIterations);
@@ -140,8 +141,8 @@ void WorldState::step_movers(const MoverConstants& mover) {
     const bool running = !stopped & (m.ticks_left > 0);
     const bool quiet = !senses & running;
     m.ticks_left -= quiet;
-    const WheelCommand keep_or_run[2] = {m.command, mover.speeds[static_cast<int>(m.current)]};
-    m.command = keep_or_run[quiet];
+    const Primitive keep_or_run[2] = {m.wheels, m.current};
+    m.wheels = keep_or_run[quiet];
     // Branch-free appends: each list holds the robots of one phase.
     const bool needs_plan = mover_needs_plan(m);
     sensing_movers_[sensing] = i;
@@ -164,10 +165,6 @@ void WorldState::step_movers(const MoverConstants& mover) {
     const Vec2 obstacle = proximity_ring_.collision_vector(i, positions, heading_dirs[i],
                                                            in_reach_.of(i, neighbours_));
     mover_step(movers[i], mover, positions[i], headings_rad[i], obstacle);
-  }
-  for (std::uint32_t i = 0; i < robot_count(); ++i) {
-    left_mps[i] = movers[i].command.left_mps;
-    right_mps[i] = movers[i].command.right_mps;
   }
 }
 

@@ -61,8 +61,6 @@ class WorldState {
   std::vector<Vec2> positions;
   std::vector<double> headings_rad;
   std::vector<Vec2> heading_dirs;  ///< (cos, sin) of headings_rad
-  std::vector<double> left_mps;
-  std::vector<double> right_mps;
   std::vector<MoverState> movers;
   std::vector<std::int32_t> carried;  ///< resource id or -1
   // Resources (index = resource id, fixed layout).
@@ -91,7 +89,7 @@ class WorldState {
   std::vector<std::uint32_t> planning_movers_;  ///< step_movers scratch
   std::vector<std::uint32_t> popping_movers_;   ///< step_movers scratch
   ProximityRing proximity_ring_;
-  TurnIncrement turn_increment_;
+  std::array<TickMotion, 4> tick_motions_;  ///< per tick, by the mover's Primitive
   GridBounds robot_bounds_;
   double robot_cell_m_;
   double neighbour_radius_m_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "core/angle.h"
@@ -17,16 +18,16 @@ struct MoverFixture : ::testing::Test {
   Rng rng{1};
   Vec2 position{0.0, 0.0};
   double heading = 0.0;
-  TurnIncrement turn;
+  std::array<TickMotion, 4> motions = make_tick_motions(c, 1.0 / 16.0, 0.14);
 
-  /// Runs the mover for one tick and integrates its command (no obstacles).
+  /// Runs the mover for one tick and integrates its output (no obstacles).
   void tick(Vec2 obstacle = {}) {
     mover_step(m, c, position, heading, obstacle);
     Vec2 p[1] = {position};
     double h[1] = {heading};
     Vec2 dir[1] = {Vec2::from_polar(1.0, heading)};
-    const double l[1] = {m.command.left_mps}, r[1] = {m.command.right_mps};
-    integrate_differential_drive(p, h, dir, l, r, 1.0 / 16.0, 0.14, turn);
+    const MoverState movers[1] = {m};
+    integrate_primitives(p, h, dir, movers, motions);
     position = p[0];
     heading = h[0];
   }
@@ -43,7 +44,7 @@ TEST_F(MoverFixture, ForwardStepTakesTwoIdleTicksThenCoastsOneExtraTick) {
   int moving = 0, idle_before = 0;
   for (int t = 0; t < 20; ++t) {
     tick();
-    const bool moves = m.command.left_mps != 0.0;
+    const bool moves = mover_wheels(m, c).left_mps != 0.0;
     if (moves) ++moving;
     if (!moves && moving == 0) ++idle_before;
     if (!moves && moving > 0) break;

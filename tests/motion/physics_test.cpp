@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "core/angle.h"
@@ -22,17 +23,28 @@ NeighbourList index_of(const std::vector<Vec2>& p) {
   return near;
 }
 
-TEST(Physics, DifferentialDriveStraightAndTurn) {
-  std::vector<Vec2> p = {{0, 0}, {0, 0}};
-  std::vector<double> h = {0.0, 0.0};
-  std::vector<Vec2> dir = {{1, 0}, {1, 0}};
-  std::vector<double> l = {0.16, -0.08}, r = {0.16, 0.08};
-  TurnIncrement turn;
-  integrate_differential_drive(p, h, dir, l, r, 1.0, 0.14, turn);
+TEST(Physics, PrimitivesDriveStraightAndTurnOnTheSpot) {
+  MotionParams params;
+  const MoverConstants c = make_mover_constants(params, 16.0, 6.915);
+  const auto motions = make_tick_motions(c, 1.0, 0.14);
+  std::vector<Vec2> p = {{0, 0}, {0, 0}, {1, 1}};
+  std::vector<double> h = {0.0, 0.0, 0.5};
+  std::vector<Vec2> dir = {{1, 0}, {1, 0}, Vec2::from_polar(1.0, 0.5)};
+  std::vector<MoverState> m(3);
+  m[0].wheels = Primitive::kForward;
+  m[1].wheels = Primitive::kTurnLeft;
+  m[2].wheels = Primitive::kStop;
+  integrate_primitives(p, h, dir, m, motions);
+  EXPECT_DOUBLE_EQ(p[0].x, params.forward_speed_mps);  // 1 s at the forward speed
+  EXPECT_EQ(p[0].y, 0.0);
+  EXPECT_EQ(h[0], 0.0);
+  EXPECT_NEAR(h[1], 2.0 * params.rotation_speed_mps / 0.14, 1e-12);  // omega = (r - l) / b
   EXPECT_NEAR(dir[1].angle(), h[1], 1e-12);
-  EXPECT_NEAR(p[0].x, 0.16, 1e-12);
-  EXPECT_NEAR(h[1], 0.16 / 0.14, 1e-12);
-  EXPECT_NEAR(p[1].norm(), 0.0, 1e-12);
+  EXPECT_EQ(p[1], Vec2(0, 0));  // turns on the spot
+  EXPECT_EQ(p[2], Vec2(1, 1));  // stopped: nothing moves, bit for bit
+  EXPECT_EQ(h[2], 0.5);
+  EXPECT_EQ(dir[2], Vec2::from_polar(1.0, 0.5));
+  EXPECT_THROW(tick_motion({0.1, 0.2}, 1.0, 0.14), std::invalid_argument);
 }
 
 TEST(Physics, ContactsSeparateOverlappingRobotsAndKeepThemInside) {

@@ -47,8 +47,6 @@ TEST(WorldState, BatchedMoversEqualThePerRobotLoop) {
     for (std::uint32_t i = 0; i < reference.robot_count(); ++i) {
       mover_step(reference.movers[i], mover, reference.positions[i], reference.headings_rad[i],
                  reference.proximity(i));
-      reference.left_mps[i] = reference.movers[i].command.left_mps;
-      reference.right_mps[i] = reference.movers[i].command.right_mps;
     }
     for (std::uint32_t i = 0; i < batched.robot_count(); ++i) {
       ASSERT_TRUE(same_bits(batched.positions[i].x, reference.positions[i].x)) << tick << " " << i;
