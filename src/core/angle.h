@@ -11,11 +11,18 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
-/// Wraps an angle into (-pi, pi].
+/// Wraps an angle into (-pi, pi]: fmod(a + pi, 2 pi), shifted. For a + pi in (-2 pi, 4 pi),
+/// the common case, fmod's exact remainder is the argument itself or (Sterbenz) the exact
+/// difference x - 2 pi, so it is computed without the libm call, to the same bits.
 inline double wrap_pi(double a) {
-  a = std::fmod(a + kPi, kTwoPi);
-  if (a <= 0.0) a += kTwoPi;
-  return a - kPi;
+  double x = a + kPi;
+  if (x > -kTwoPi && x < 2.0 * kTwoPi) [[likely]] {
+    if (x >= kTwoPi) x -= kTwoPi;
+  } else {
+    x = std::fmod(x, kTwoPi);
+  }
+  if (x <= 0.0) x += kTwoPi;
+  return x - kPi;
 }
 
 /// wrap_pi for an angle at most one turn outside (-pi, pi], without fmod.
