@@ -216,7 +216,10 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
   const Vec2 self = positions[robot];
   const double c = heading_dir.x, s = heading_dir.y;
   const auto& directions = sensor_directions();
-  std::array<double, kSensors> readings;  // valid where `seen` has the bit
+  // Per sensor the nearest hit: the reading falls with distance (exactly, in floating point
+  // too), so the max reading over bodies is the reading of the nearest, and the division is
+  // left out of the ray loop. Valid where `seen` has the bit.
+  std::array<double, kSensors> nearest_m;
   std::uint32_t seen = 0;
   for (const std::uint32_t j : others) {
     const Vec2 delta = positions[j] - self;
@@ -239,9 +242,8 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
       const double t =
           ring_ray_distance(directions[k], centre, centre_norm_sq, radius_m_, range_m_);
       if (t < 0.0) continue;
-      const double reading = proximity_reading(t);
       const std::uint32_t bit = 1u << k;
-      readings[k] = (seen & bit) ? std::max(readings[k], reading) : reading;
+      nearest_m[k] = (seen & bit) ? std::min(nearest_m[k], t) : t;
       seen |= bit;
     }
   }
@@ -249,7 +251,7 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
   Vec2 sum;
   for (; seen != 0; seen &= seen - 1) {  // the sensors that saw something, ascending
     const int k = std::countr_zero(seen);
-    sum += directions[k] * readings[k];
+    sum += directions[k] * proximity_reading(nearest_m[k]);
   }
   return sum / static_cast<double>(kSensors);
 }
