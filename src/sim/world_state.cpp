@@ -11,8 +11,9 @@
 namespace sf {
 
 namespace {
-// The neighbour list is built once per tick, before contacts push robots apart; its radius
-// is widened by this margin (more than any push) and users test exact distances.
+// The neighbour list is checked (and rebuilt if stale) before contacts push robots apart;
+// its radius is widened by this margin (more than any push in one tick) and users test
+// exact distances.
 constexpr double kIndexMargin_m = 0.05;
 // Verlet skin: the list is built this much wider and kept until some robot has moved half
 // of it (a robot drives 0.01 m per tick at 16 tps, so it lasts several ticks). Users filter
@@ -21,7 +22,7 @@ constexpr double kIndexMargin_m = 0.05;
 constexpr double kVerletSkin_m = 0.2;
 constexpr int kContactIterations = 2;
 // Up to this many robots, a sort-and-sweep along x costs less than re-indexing the grid
-// each tick (16 robots: ~0.3k instructions vs ~4k for grid rebuild + queries, callgrind).
+// at each rebuild (16 robots: ~0.3k instructions vs ~4k for grid rebuild + queries, callgrind).
 constexpr size_t kAllPairsMaxRobots = 32;
 }  // namespace
 

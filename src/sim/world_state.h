@@ -81,7 +81,7 @@ class WorldState {
   double nest_radius_sq_;
   double dt_s_;
   UniformGrid robot_grid_;
-  NeighbourList neighbours_;            ///< pairs within proximity reach, rebuilt each tick
+  NeighbourList neighbours_;  ///< Verlet list: pairs within reach + skin, rebuilt when stale
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
   ReachLists in_reach_;  ///< robots within proximity reach, after this tick's contacts
   std::vector<std::uint32_t> sensing_movers_;   ///< step_movers scratch
