@@ -67,6 +67,7 @@ inline bool mover_target_unchanged(const MoverState& m, const MoverConstants& c,
 }
 /// Stop(): cancels the running primitive and the queue.
 void mover_stop(MoverState& m);
+
 // The phases of a tick without an obstacle, for callers that sort robots by phase (so that
 // each phase runs as a batch, without unpredictable branches). mover_step_general composes them.
 /// The running primitive's expiry tick (current != kStop, no ticks left).
