@@ -1,4 +1,6 @@
 // swarmforage: parse the command line and call one function per subcommand.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cstdint>
@@ -7,8 +9,6 @@
 #include <exception>
 #include <iostream>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "experiment/config.h"
 #include "experiment/evolve_command.h"
@@ -51,13 +51,15 @@ void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
       ->check(integer_in(0, INT64_MAX));
   command->add_flag("--json", run.json, "print one JSON object");
   command->add_option("--events", run.events_csv, "write every pickup and delivery to a CSV file");
-  command->add_flag("--print-config", run.print_config, "print the resolved configuration and exit");
+  command->add_flag("--print-config", run.print_config,
+                    "print the resolved configuration and exit");
   command->add_flag("-q,--quiet", run.quiet, "print nothing on success");
   command->add_flag("-v,--verbose", run.verbose, "also print algorithm telemetry");
   command->add_option("--replay", run.replay_html,
                       "write a self-contained HTML replay of the run to this file");
-  command->add_option("--replay-every-ticks", run.replay_every_ticks,
-                      "replay sampling interval in ticks (default 8 = 0.5 s at 16 tps)")
+  command
+      ->add_option("--replay-every-ticks", run.replay_every_ticks,
+                   "replay sampling interval in ticks (default 8 = 0.5 s at 16 tps)")
       ->check(integer_in(1, 1'000'000));
   command->callback([&] { status = sf::run_command(run); });
 }
@@ -80,8 +82,11 @@ void add_frames_command(CLI::App& app, sf::ConfigSource& source, sf::FramesOptio
 }
 
 void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
-  CLI::App* command = app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
-  command->add_option("file", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
+  CLI::App* command =
+      app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
+  command->add_option("file", sweep.file, "sweep file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   command->add_option("--db", sweep.db, "result store (SQLite), created if missing")->required();
   command->add_option("-j,--jobs", sweep.jobs, "worker threads (default: all cores)")
       ->check(integer_in(0, 1024));
@@ -152,8 +157,10 @@ void add_report_command(CLI::App& app, sf::ReportOptions& options, int& status) 
 
 void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int& status) {
   CLI::App* command = app.add_subcommand(
-      "bench-fidelity", "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
-  options.reference_csv = std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
+      "bench-fidelity",
+      "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
+  options.reference_csv =
+      std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
   command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)");
   command->add_option("--runs", options.runs, "number of seeds")->check(integer_in(2, 100000));
   command->add_option("--first-seed", options.first_seed, "first seed")

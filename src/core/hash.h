@@ -7,8 +7,7 @@
 
 namespace sf {
 
-constexpr std::uint64_t fnv1a64(std::string_view text,
-                                std::uint64_t hash = 0xcbf29ce484222325ULL) {
+constexpr std::uint64_t fnv1a64(std::string_view text, std::uint64_t hash = 0xcbf29ce484222325ULL) {
   for (unsigned char c : text) {
     hash ^= c;
     hash *= 0x100000001b3ULL;

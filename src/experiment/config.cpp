@@ -1,13 +1,13 @@
 #include "experiment/config.h"
 
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <toml++/toml.h>
-
-#include <fmt/format.h>
 
 #include "core/hash.h"
 #include "experiment/config_limits.h"
@@ -46,7 +46,9 @@ std::string describe_range(RealRange r, std::string_view unit) {
   return fmt::format("a real in {}{}, {}]{}", r.min_exclusive ? "(" : "[", format_real(r.min),
                      format_real(r.max), u);
 }
-std::string describe_range(IntRange r) { return fmt::format("an integer in [{}, {}]", r.min, r.max); }
+std::string describe_range(IntRange r) {
+  return fmt::format("an integer in [{}, {}]", r.min, r.max);
+}
 std::string describe_choice(std::span<const std::string_view> names) {
   std::string text = "one of";
   for (size_t i = 0; i < names.size(); ++i)
@@ -58,10 +60,14 @@ std::string value_text(const ConfigValue& value) {
   return std::visit(
       [](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(v);
-        else if constexpr (std::is_same_v<T, double>) return format_real(v);
-        else return fmt::format("\"{}\"", v);
+        if constexpr (std::is_same_v<T, bool>)
+          return v ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return std::to_string(v);
+        else if constexpr (std::is_same_v<T, double>)
+          return format_real(v);
+        else
+          return fmt::format("\"{}\"", v);
       },
       value);
 }
@@ -109,9 +115,12 @@ class FieldSetter final : public PrefixedVisitor {
             std::string_view) override {
     if (!matches(key)) return;
     double v;
-    if (auto* d = std::get_if<double>(&value_)) v = *d;
-    else if (auto* i = std::get_if<std::int64_t>(&value_)) v = static_cast<double>(*i);
-    else fail(describe_range(range, unit));
+    if (auto* d = std::get_if<double>(&value_))
+      v = *d;
+    else if (auto* i = std::get_if<std::int64_t>(&value_))
+      v = static_cast<double>(*i);
+    else
+      fail(describe_range(range, unit));
     const bool below = range.min_exclusive ? !(v > range.min) : !(v >= range.min);
     if (!std::isfinite(v) || below || v > range.max) fail(describe_range(range, unit));
     field = v;
@@ -279,7 +288,8 @@ ConfigValue parse_cli_value(std::string_view text) {
   double real = 0.0;
   auto [rend, rec] = std::from_chars(text.data(), text.data() + text.size(), real);
   if (rec == std::errc() && rend == text.data() + text.size() && !text.empty()) return real;
-  if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') && text.back() == text.front())
+  if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') &&
+      text.back() == text.front())
     text = text.substr(1, text.size() - 2);
   return std::string(text);
 }

@@ -33,11 +33,11 @@ enum class FieldKind { kReal, kInteger, kBoolean, kChoice };
 struct ConfigEntry {
   std::string key;  ///< "section.name"
   FieldKind kind;
-  std::string text;        ///< canonical text: shortest round-trip real, integer, true/false, name
-  double number = 0.0;     ///< real, integer or boolean value (0/1); unused for choices
+  std::string text;     ///< canonical text: shortest round-trip real, integer, true/false, name
+  double number = 0.0;  ///< real, integer or boolean value (0/1); unused for choices
   std::string unit;
   std::string doc;
-  std::string range;       ///< human-readable expectation, e.g. "a real in (0, 1000] m"
+  std::string range;  ///< human-readable expectation, e.g. "a real in (0, 1000] m"
 };
 
 /// Every key of the configuration in section order.

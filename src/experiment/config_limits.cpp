@@ -67,8 +67,8 @@ std::optional<std::string> config_problem(const SimConfig& c) {
   if (auto problem = memory_problem(c)) return problem;
   if (auto problem = resource_layout_problem(c.arena, c.resources))
     return fmt::format("key 'resources.count': {}", *problem);
-  if (auto problem = start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m,
-                                             c.arena))
+  if (auto problem =
+          start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m, c.arena))
     return fmt::format("key 'swarm.robots': {}", *problem);
   return std::nullopt;
 }

@@ -22,7 +22,6 @@ namespace sf {
 
 namespace {
 
-
 /// A trial's simulation threw: the generation cannot be completed.
 class TrialError : public std::runtime_error {
  public:

@@ -1,5 +1,7 @@
 #include "experiment/fidelity_bench.h"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -9,8 +11,6 @@
 #include <sstream>
 #include <thread>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "experiment/config.h"
 #include "experiment/statistics.h"
@@ -30,7 +30,8 @@ std::vector<double> read_reference_times(const std::string& path) {
 std::vector<double> simulate_last_pickups(const FidelityBenchOptions& options, double& wall_s) {
   std::vector<double> times(static_cast<size_t>(options.runs), 0.0);
   std::atomic<std::int64_t> next{0};
-  const unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned jobs =
+      options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&] {
     for (std::int64_t i = next++; i < options.runs; i = next++) {
@@ -51,8 +52,8 @@ std::vector<double> simulate_last_pickups(const FidelityBenchOptions& options, d
 
 void print_row(const char* name, const std::vector<double>& v) {
   const Quartiles q = quartiles(v);
-  fmt::print("  {:<12} n={:<3} median {:7.1f} s   quartiles {:7.1f} .. {:7.1f} s\n", name,
-             v.size(), q.median, q.q1, q.q3);
+  fmt::print("  {:<12} n={:<3} median {:7.1f} s   quartiles {:7.1f} .. {:7.1f} s\n", name, v.size(),
+             q.median, q.q1, q.q3);
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 namespace sf {
 
 struct FidelityBenchOptions {
-  std::string reference_csv;  ///< ARGoS measurements: "seed, time_s, score, wall_s" rows, '#' comments
+  std::string
+      reference_csv;  ///< ARGoS measurements: "seed, time_s, score, wall_s" rows, '#' comments
   std::int64_t runs = 60;
   std::int64_t first_seed = 1001;  ///< seeds differ from the reference's 1..60 on purpose
   unsigned jobs = 0;               ///< 0 = all cores

@@ -1,5 +1,6 @@
 #include "experiment/report_command.h"
 
+#include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,8 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "experiment/config.h"
 
@@ -20,9 +19,10 @@ int run_report_command(const ReportOptions& options) {
     throw ConfigError(fmt::format(
         "report: {} not found: install Debian package python3 (make deps does)", options.python));
   if (!fs::exists(fs::path(options.analysis_dir) / "swarmforage_analysis"))
-    throw ConfigError(fmt::format("report: analysis package not found in {} (set SWARMFORAGE_ANALYSIS)",
-                                  options.analysis_dir));
-  std::vector<std::string> args = {options.python, "-m", "swarmforage_analysis", "report",
+    throw ConfigError(
+        fmt::format("report: analysis package not found in {} (set SWARMFORAGE_ANALYSIS)",
+                    options.analysis_dir));
+  std::vector<std::string> args = {options.python, "-m",    "swarmforage_analysis", "report",
                                    options.db,     "--out", options.out_dir};
   if (!options.sweep.empty()) args.insert(args.end(), {"--sweep", options.sweep});
   if (!options.t_test.empty()) args.insert(args.end(), {"--t-test", options.t_test});

@@ -1,12 +1,12 @@
 #include "experiment/run_command.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "experiment/config.h"
 #include "experiment/result_json.h"
@@ -69,13 +69,15 @@ void print_summary(const SimConfig& c, const RunResult& r, bool verbose) {
              kAlgorithmNames[static_cast<size_t>(c.swarm.algorithm)], c.swarm.robots, r.resources,
              kDistributionNames[static_cast<size_t>(c.resources.distribution)],
              format_real(c.arena.size_m), format_real(c.arena.size_m), r.seed);
-  fmt::print("  delivered {}/{} (picked up {}) in {:.1f} s simulated; last pickup {}; completion {}\n",
-             r.collected, r.resources, r.picked_up, r.sim_time_s, seconds_or_dash(r.last_pickup_s),
-             seconds_or_dash(r.completion_s));
+  fmt::print(
+      "  delivered {}/{} (picked up {}) in {:.1f} s simulated; last pickup {}; completion {}\n",
+      r.collected, r.resources, r.picked_up, r.sim_time_s, seconds_or_dash(r.last_pickup_s),
+      seconds_or_dash(r.completion_s));
   std::string milestones;
   for (int k = 0; k < kMilestoneCount; ++k)
-    milestones += fmt::format("{}{}%: {}", k ? " | " : "", 10 * (k + 1),
-                              r.pickup_milestones_s[k] ? fmt::format("{:.0f}", *r.pickup_milestones_s[k]) : "-");
+    milestones += fmt::format(
+        "{}{}%: {}", k ? " | " : "", 10 * (k + 1),
+        r.pickup_milestones_s[k] ? fmt::format("{:.0f}", *r.pickup_milestones_s[k]) : "-");
   fmt::print("  pickup milestones (s): {}\n", milestones);
   const double speedup = r.wall_s > 0 ? r.sim_time_s / r.wall_s : 0.0;
   fmt::print("  wall time {:.3f} s ({:.0f}x real time)\n", r.wall_s, speedup);

@@ -10,7 +10,7 @@
 namespace sf {
 
 struct ConfigSource {
-  std::string file;                 ///< experiment TOML; empty = built-in defaults
+  std::string file;                    ///< experiment TOML; empty = built-in defaults
   std::vector<std::string> overrides;  ///< --set K=V in order
   std::optional<std::int64_t> seed;    ///< --seed N (applied last)
 };

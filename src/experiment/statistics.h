@@ -14,8 +14,8 @@ struct Quartiles {
 Quartiles quartiles(std::vector<double> values);
 
 struct MannWhitney {
-  double u = 0.0;        ///< U statistic of the first sample
-  double z = 0.0;        ///< normal approximation with tie and continuity correction
+  double u = 0.0;  ///< U statistic of the first sample
+  double z = 0.0;  ///< normal approximation with tie and continuity correction
   double p_two_sided = 1.0;
 };
 

@@ -19,7 +19,8 @@ struct ArenaParams {
   double size_m = 14.0;  ///< side of the square arena centred at the origin, m
 
   void visit_fields(FieldVisitor& v) {
-    v.real("size_m", size_m, {0.5, 1000.0, true}, "m", "side of the square arena, centred at (0,0)");
+    v.real("size_m", size_m, {0.5, 1000.0, true}, "m",
+           "side of the square arena, centred at (0,0)");
   }
   double half_m() const { return 0.5 * size_m; }
   /// Half side of the rectangle robots may target (CPFA's forage range).
@@ -31,11 +32,12 @@ inline constexpr std::array<std::string_view, 3> kDistributionNames = {"random",
                                                                        "powerlaw"};
 
 struct ResourceParams {
-  std::int64_t count = 48;                       ///< number of resources
+  std::int64_t count = 48;  ///< number of resources
   Distribution distribution = Distribution::kRandom;
-  std::int64_t cluster_side = 0;                 ///< clustered: cells per side; 0 = paper rule (4, N/16 clusters)
-  std::int64_t cluster_count = 0;                ///< clustered: number of clusters; 0 = derived from count
-  double item_radius_m = 0.05;                   ///< FoodRadius: grid = 3r, separation = 2r, nest clearance = nest + r
+  std::int64_t cluster_side = 0;   ///< clustered: cells per side; 0 = paper rule (4, N/16 clusters)
+  std::int64_t cluster_count = 0;  ///< clustered: number of clusters; 0 = derived from count
+  double item_radius_m =
+      0.05;  ///< FoodRadius: grid = 3r, separation = 2r, nest clearance = nest + r
 
   void visit_fields(FieldVisitor& v) {
     v.integer("count", count, {1, 1'000'000}, "number of resources");
