@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/rng.h"
+#include "experiment/bad_input.h"
 #include "experiment/evolve_eval.h"
 #include "experiment/evolve_store.h"
 #include "experiment/mpi_farm.h"
@@ -218,18 +219,10 @@ int default_threads() {
 }  // namespace
 
 int run_evolve_on(const EvolveOptions& options, TaskRunner& runner) {
-  PreparedEvolution prepared;
+  auto prepared = prepared_or_reported([&] { return prepare(options); });
+  if (!prepared) return 2;
   try {
-    prepared = prepare(options);
-  } catch (const ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  } catch (const StoreError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  }
-  try {
-    return execute(runner, prepared, options);
+    return execute(runner, *prepared, options);
   } catch (const StoreError& e) {
     fmt::print(stderr, "{}\n", e.what());
   } catch (const TrialError& e) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "experiment/bad_input.h"
 #include "experiment/mpi_sweep.h"
 #include "experiment/progress.h"
 #include "experiment/runner.h"
@@ -182,17 +183,9 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
 
 int run_sweep_command(const SweepOptions& options) {
   if (!options.run_runs && mpi_launched()) return run_mpi_sweep_command(options);
-  PreparedSweep prepared;
-  try {
-    prepared = prepare(options);
-  } catch (const ConfigError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  } catch (const StoreError& e) {
-    fmt::print(stderr, "{}\n", e.what());
-    return 2;
-  }
-  return execute(prepared, options);
+  auto prepared = prepared_or_reported([&] { return prepare(options); });
+  if (!prepared) return 2;
+  return execute(*prepared, options);
 }
 
 }  // namespace sf

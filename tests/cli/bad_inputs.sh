@@ -24,7 +24,7 @@ make_stores() {
   echo "notes, not a database" > notes.sqlite
   cp good.sqlite readonly.sqlite && chmod 444 readonly.sqlite
   cp good.sqlite v99.sqlite
-  python3 - <<'PY' || exit 1
+  /usr/bin/python3 - <<'PY' || exit 1
 import sqlite3
 db = sqlite3.connect("v99.sqlite")
 db.execute("UPDATE meta SET value = '99' WHERE key = 'schema_version'")

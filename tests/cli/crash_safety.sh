@@ -11,6 +11,7 @@
 #  3. a read-only store: refused up front (exit 2), the file unchanged.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$(realpath "$1")
 work=$(mktemp -d)
 mounted=""
@@ -21,18 +22,18 @@ cleanup() {
 }
 trap cleanup EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 
-# About 30-50 ms of CPU per run: 60 runs, a few seconds on two threads.
+# About 25 ms of CPU per run, about 1 s for the 60 on two threads (Release build): long
+# enough for the kills to land mid-sweep. Smaller runs finish between two polls of the store.
 cat > crash.toml <<'TOML'
 [swarm]
-robots = 8
+robots = 16
 [arena]
-size_m = 10
+size_m = 14
 [resources]
-count = 24
+count = 32
 [run]
-max_time_s = 3000
+max_time_s = 8000
 [sweep]
 name = "crash"
 seed = 4242
@@ -42,28 +43,12 @@ replicates = 20
 TOML
 total=60
 
-# Every table ordered by key, without wall_s.
-dump() {
-  python3 - "$1" <<'PY'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-for table, order in [("meta", "key"), ("sweeps", "sweep_id"), ("runs", "run_id"),
-                     ("milestones", "run_id, kind, fraction"), ("pickups", "run_id, idx"),
-                     ("deliveries", "run_id, idx")]:
-    cursor = db.execute(f"SELECT * FROM {table} ORDER BY {order}")
-    names = [d[0] for d in cursor.description]
-    keep = [i for i, n in enumerate(names) if n != "wall_s"]
-    print(table, [names[i] for i in keep])
-    for row in cursor:
-        print(repr([row[i] for i in keep]))
-PY
-}
 # Prints the number of done runs; fails unless the store is sound: integrity_check, at most
 # one sweep row, no run twice, every stored run whole (20 milestones, one pickups row per
 # picked-up resource, one deliveries row per delivered one). A missing or empty file is a
 # store the kill hit before its first commit: 0 runs.
 check_store() {
-  python3 - "$1" <<'PY'
+  /usr/bin/python3 - "$1" <<'PY'
 import os, sqlite3, sys
 path = sys.argv[1]
 if not os.path.exists(path) or os.path.getsize(path) == 0:
@@ -92,10 +77,6 @@ if problems:
     print("; ".join(problems)); sys.exit(1)
 print(db.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
 PY
-}
-same_as_reference() {
-  diff <(dump reference.sqlite) <(dump "$1") > diff.txt ||
-    { head -20 diff.txt; fail "$2: store differs from the uninterrupted one"; }
 }
 
 "$bin" sweep crash.toml --db reference.sqlite --jobs 2 --quiet 2> reference.log ||
@@ -132,11 +113,15 @@ for attempt in 1 2 3 4 5 6 7 8; do
     sleep 0.02
   done
   sleep "$(printf '0.%03d' "$extra_ms")"
-  if kill -9 "$pid" 2> /dev/null; then
-    wait "$pid" 2> /dev/null && fail "attempt $attempt: sweep survived kill -9"
+  kill -9 "$pid" 2> /dev/null || true
+  status=0
+  wait "$pid" 2> /dev/null || status=$?
+  # 137: killed. 0: the sweep finished before the signal arrived (it may already have been
+  # exiting when kill found it). Anything else is a failure of the sweep itself.
+  if [ "$status" = 137 ]; then
     kills=$((kills + 1))
-  else
-    wait "$pid" || { cat "attempt$attempt.log"; fail "attempt $attempt: sweep failed"; }
+  elif [ "$status" != 0 ]; then
+    cat "attempt$attempt.log"; fail "attempt $attempt: sweep failed (exit $status)"
   fi
   done_runs=$(check_store killed.sqlite) || fail "after kill $attempt (target $target): $done_runs"
   [ "$done_runs" -ge "$previous" ] || fail "kill $attempt lost runs ($previous -> $done_runs)"
@@ -149,7 +134,7 @@ echo "kills at (target runs + delay: runs stored)$schedule"
 "$bin" sweep crash.toml --db killed.sqlite --jobs 2 --quiet 2> resumed.log ||
   { cat resumed.log; fail "final resume"; }
 [ "$(check_store killed.sqlite)" = "$total" ] || fail "resumed store incomplete"
-same_as_reference killed.sqlite "after $kills kills"
+same_store reference.sqlite killed.sqlite "after $kills kills"
 [ "$landed" -ge 3 ] || fail "only $landed of $kills kills landed mid-sweep"
 echo "ok: $kills kills ($landed mid-sweep), resumed store identical to the uninterrupted one"
 
@@ -178,7 +163,7 @@ expect_disk_full limited.sqlite limited.log "file-size limit"
 echo "ok: file-size limit stopped the sweep after $stored runs: $(cat limited.log)"
 "$bin" sweep crash.toml --db limited.sqlite --jobs 2 --quiet 2> limited-resume.log ||
   { cat limited-resume.log; fail "resume after the file-size limit"; }
-same_as_reference limited.sqlite "file-size limit"
+same_store reference.sqlite limited.sqlite "file-size limit"
 
 # A real full file system (ENOSPC), when this user may mount a tmpfs.
 mkdir tiny
@@ -192,7 +177,7 @@ if mount -t tmpfs -o size=256k tmpfs tiny 2> /dev/null; then
   mount -o remount,size=16m tiny
   "$bin" sweep crash.toml --db tiny/full.sqlite --jobs 2 --quiet 2> full-resume.log ||
     { cat full-resume.log; fail "resume on the enlarged tmpfs"; }
-  same_as_reference tiny/full.sqlite "full tmpfs"
+  same_store reference.sqlite tiny/full.sqlite "full tmpfs"
   umount tiny && mounted=""
 else
   echo "skip: cannot mount a tmpfs here (not root); the file-size limit covers disk full"

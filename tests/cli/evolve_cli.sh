@@ -5,30 +5,13 @@
 # evolution in the same store, and the same store under mpirun -np 3.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$1
 root=$2
 toy=$root/experiments/evolve/toy.toml
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
-query() { python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"; }
-dump() {  # every checkpoint table ordered by key, without wall_s
-  python3 - "$1" <<'PY'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-for table, order in [("meta", "key"), ("evolutions", "evolution_id"),
-                     ("generations", "evolution_id, generation"),
-                     ("genomes", "evolution_id, generation, idx"),
-                     ("trials", "evolution_id, generation, idx, trial")]:
-    cursor = db.execute(f"SELECT * FROM {table} ORDER BY {order}")
-    names = [d[0] for d in cursor.description]
-    keep = [i for i, n in enumerate(names) if n != "wall_s"]
-    print(table, [names[i] for i in keep])
-    for row in cursor:
-        print(repr([row[i] for i in keep]))
-PY
-}
 
 # expect_bad WHAT PATTERN ARGS...: exit 2, a single stderr line matching PATTERN, no store.
 expect_bad() {
@@ -76,13 +59,13 @@ grep -q "^\[cpfa\]$" best.toml && grep -q "^prob_return_to_nest = " best.toml ||
 "$bin" run best.toml --quiet || fail "the best fragment is not a valid experiment file"
 first=$(query a.sqlite "SELECT mean_fitness FROM generations WHERE generation = 0")
 last=$(query a.sqlite "SELECT mean_fitness FROM generations WHERE generation = 4")
-python3 -c "import sys; sys.exit(0 if $last > $first else 1)" || fail "mean fitness $first -> $last"
+/usr/bin/python3 -c "import sys; sys.exit(0 if $last > $first else 1)" || fail "mean fitness $first -> $last"
 echo "toy: mean fitness $first -> $last"
 
 # Repeated: identical store and output; re-running the finished command runs nothing.
 "$bin" evolve toy.toml --db b.sqlite --jobs 1 --quiet > b_stdout.toml
 cmp best_stdout.toml b_stdout.toml || fail "repeated run printed another best genome"
-diff <(dump a.sqlite) <(dump b.sqlite) > diff.txt || { head diff.txt; fail "repeated run differs"; }
+same_store a.sqlite b.sqlite "repeated run" "${evolve_tables[@]}"
 "$bin" evolve toy.toml --db a.sqlite > again.toml 2> again.log
 grep -q "already done" again.log || { cat again.log; fail "finished evolution re-ran"; }
 cmp best_stdout.toml again.toml || fail "resumed-finished run printed another best genome"
@@ -102,7 +85,7 @@ if command -v mpirun > /dev/null; then
     > m_stdout.toml 2> m.log || { cat m.log; fail "evolve under mpirun"; }
   grep -q "MPI worker rank" m.log || { cat m.log; fail "did not use the MPI ranks"; }
   cmp best_stdout.toml m_stdout.toml || fail "MPI best genome differs"
-  diff <(dump b.sqlite) <(dump m.sqlite) > diff.txt || { head diff.txt; fail "MPI store differs"; }
+  same_store b.sqlite m.sqlite "MPI" "${evolve_tables[@]}"
 else
   fail "mpirun not found (Debian: openmpi-bin)"
 fi

@@ -4,27 +4,12 @@
 # genome); a SIGINT stops cleanly with exit 130 and is resumed the same way.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$1
 root=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
-query() { python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"; }
-dump() {
-  python3 - "$1" <<'PY'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-for table, order in [("evolutions", "evolution_id"), ("generations", "evolution_id, generation"),
-                     ("genomes", "evolution_id, generation, idx"),
-                     ("trials", "evolution_id, generation, idx, trial")]:
-    cursor = db.execute(f"SELECT * FROM {table} ORDER BY {order}")
-    names = [d[0] for d in cursor.description]
-    keep = [i for i, n in enumerate(names) if n != "wall_s"]
-    for row in cursor:
-        print(table, repr([row[i] for i in keep]))
-PY
-}
 # wait_generation LOG G: until generation G has been reported.
 wait_generation() {
   for _ in $(seq 1 3000); do
@@ -57,6 +42,6 @@ for signal in KILL INT; do
   "$bin" "${args[@]}" --db "$db" > resumed.toml 2> resumed.log || { cat resumed.log; fail "resume"; }
   grep -q "generations $kept..9 of 10" resumed.log || { cat resumed.log; fail "did not continue at $kept"; }
   cmp whole.toml resumed.toml || fail "SIG$signal: resumed best genome differs"
-  diff <(dump whole.sqlite) <(dump "$db") > diff.txt || { head diff.txt; fail "SIG$signal: stores differ"; }
+  same_store whole.sqlite "$db" "SIG$signal" "${evolve_tables[@]:1}"  # the tables, not meta
 done
 echo "PASS: killed and interrupted evolutions resume to the uninterrupted store"

@@ -5,12 +5,12 @@
 # completes both stores identically; -np 1 runs locally.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$1
 command -v mpirun > /dev/null || { echo "FAIL: mpirun not found (Debian: openmpi-bin)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 mpirun_cmd=(mpirun --oversubscribe --allow-run-as-root)
 mpi() { "${mpirun_cmd[@]}" "$@"; }
 
@@ -48,34 +48,6 @@ replicates = 16
 TOML
 total=48
 
-dump() {  # every table ordered by key, without wall_s
-  python3 - "$1" <<'PY'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-tables = [("meta", "key"), ("sweeps", "sweep_id"), ("runs", "run_id"),
-          ("milestones", "run_id, kind, fraction"), ("pickups", "run_id, idx"),
-          ("deliveries", "run_id, idx")]
-for table, order in tables:
-    cursor = db.execute(f"SELECT * FROM {table} ORDER BY {order}")
-    names = [d[0] for d in cursor.description]
-    keep = [i for i, n in enumerate(names) if n != "wall_s"]
-    print(table, [names[i] for i in keep])
-    for row in cursor:
-        print(repr([row[i] for i in keep]))
-PY
-}
-query() { python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"; }
-same() {  # same STORE_A STORE_B WHAT
-  diff <(dump "$1") <(dump "$2") > diff.txt || { head -20 diff.txt; fail "$3: stores differ"; }
-}
-whole_runs() {  # every stored run has its 20 milestones and one pickups row per pickup
-  [ "$(query "$1" "PRAGMA integrity_check")" = ok ] || fail "$1: integrity_check"
-  local partial
-  partial=$(query "$1" "SELECT COUNT(*) FROM runs r WHERE
-    (SELECT COUNT(*) FROM milestones m WHERE m.run_id = r.run_id) != 20 OR
-    (SELECT COUNT(*) FROM pickups p WHERE p.run_id = r.run_id) != r.picked_up")
-  [ "$partial" = 0 ] || fail "$1: $partial half-written runs"
-}
 # rank_pid MPIRUN_PID RANK: the pid of that rank among mpirun's children (localhost).
 rank_pid() {
   for _ in $(seq 1 500); do
@@ -88,26 +60,18 @@ rank_pid() {
   done
   return 1
 }
-wait_stored() {  # wait_stored LOG N: until the progress lines report N stored runs
-  for _ in $(seq 1 3000); do
-    stored=$(grep -oE "[0-9]+/$total runs" "$1" 2> /dev/null | tail -1 | cut -d/ -f1 || true)
-    [ "${stored:-0}" -ge "$2" ] && return 0
-    sleep 0.02
-  done
-  fail "$1: never reached $2 stored runs"
-}
 
 # 1. Same store as the threaded runner, at 1 and 2 threads per worker rank; -np 1 = local.
 "$bin" sweep tiny.toml --db threads.sqlite --jobs 2 --quiet 2> threads.log
 mpi -np 3 "$bin" sweep tiny.toml --db mpi.sqlite 2> mpi.log || { cat mpi.log; fail "mpirun sweep"; }
 grep -q "tiny: MPI: 2 MPI worker rank(s)" mpi.log || { cat mpi.log; fail "did not run on MPI ranks"; }
 grep -q "tiny: 16/16 runs done" mpi.log || { cat mpi.log; fail "no summary line"; }
-same threads.sqlite mpi.sqlite "np 3"
+same_store threads.sqlite mpi.sqlite "np 3"
 mpi -np 3 "$bin" sweep tiny.toml --db mpi2.sqlite --jobs 2 --quiet 2> mpi2.log || { cat mpi2.log; fail "np 3 jobs 2"; }
-same threads.sqlite mpi2.sqlite "np 3 --jobs 2"
+same_store threads.sqlite mpi2.sqlite "np 3 --jobs 2"
 mpi -np 1 "$bin" sweep tiny.toml --db one.sqlite --quiet 2> one.log || { cat one.log; fail "np 1"; }
 grep -q "MPI:" one.log && fail "np 1 should run locally"
-same threads.sqlite one.sqlite "np 1"
+same_store threads.sqlite one.sqlite "np 1"
 mpi -np 3 "$bin" sweep tiny.toml --db mpi.sqlite 2> again.log
 grep -q "all 16 runs already done" again.log || { cat again.log; fail "MPI resume re-ran runs"; }
 
@@ -125,7 +89,7 @@ grep -q "bad.toml:10: key 'sweep.replicates'" bad.log || { cat bad.log; fail "ba
 "${mpirun_cmd[@]}" -np 3 "$bin" sweep long.toml --db killed.sqlite > /dev/null 2> killed.log &
 mpirun_pid=$!
 worker=$(rank_pid "$mpirun_pid" 1) || fail "rank 1 not found"
-wait_stored killed.log 5
+wait_stored killed.log "$total" 5
 kill -9 "$worker"
 status=0
 wait "$mpirun_pid" || status=$?
@@ -138,14 +102,14 @@ mpi -np 3 "$bin" sweep long.toml --db killed.sqlite --quiet 2> resumed.log ||
   { cat resumed.log; fail "resume under MPI"; }
 grep -q "($((total - done_runs)) now, 0 failed)" resumed.log ||
   { cat resumed.log; fail "resume did not skip the $done_runs done runs"; }
-same long_ref.sqlite killed.sqlite "killed worker + MPI resume"
+same_store long_ref.sqlite killed.sqlite "killed worker + MPI resume"
 
 # 4. A hung worker (SIGSTOP): rank 0's heartbeat timeout ends the job with a message.
 SWARMFORAGE_MPI_TIMEOUT_S=2 "${mpirun_cmd[@]}" -x SWARMFORAGE_MPI_TIMEOUT_S -np 3 "$bin" sweep long.toml \
   --db hung.sqlite > /dev/null 2> hung.log &
 mpirun_pid=$!
 worker=$(rank_pid "$mpirun_pid" 2) || fail "rank 2 not found"
-wait_stored hung.log 5
+wait_stored hung.log "$total" 5
 kill -STOP "$worker"
 status=0
 wait "$mpirun_pid" || status=$?
@@ -157,6 +121,6 @@ whole_runs hung.sqlite
 hung_done=$(query hung.sqlite "SELECT COUNT(*) FROM runs WHERE status = 'done'")
 mpi -np 3 "$bin" sweep long.toml --db hung.sqlite --quiet 2> hung_resumed.log ||
   { cat hung_resumed.log; fail "resume after the hung worker"; }
-same long_ref.sqlite hung.sqlite "hung worker + MPI resume"
+same_store long_ref.sqlite hung.sqlite "hung worker + MPI resume"
 echo "PASS: MPI stores equal the threaded ones; killed at $done_runs/$total and hung at" \
   "$hung_done/$total, both resumed to identical stores"

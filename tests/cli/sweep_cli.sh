@@ -3,12 +3,12 @@
 # file written), resume, refusal of a different sweep, --force-new-sweep, CSV export.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$(realpath "$1")
 root=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
 
 cat > tiny.toml <<'TOML'
 [swarm]
@@ -25,7 +25,6 @@ replicates = 3
 "resources.count" = [3, 5]
 "swarm.algorithm" = ["cpfa"]
 TOML
-query() { python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"; }
 
 # expect_bad WHAT PATTERN ARGS...: exit 2, a single stderr line matching PATTERN, no store.
 expect_bad() {
@@ -82,7 +81,7 @@ done
 for table in sweeps runs milestones pickups deliveries; do
   [ -s "csv/$table.csv" ] || fail "csv/$table.csv missing"
 done
-python3 - <<'PY' || fail "CSV does not read back"
+/usr/bin/python3 - <<'PY' || fail "CSV does not read back"
 import csv
 with open("csv/runs.csv", newline="") as f:
     rows = list(csv.DictReader(f))

@@ -3,6 +3,7 @@
 # flight, exits 130; the same command resumes it to a store identical to an uninterrupted one.
 # $1 = swarmforage binary, $2 = repository root.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$(realpath "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -25,33 +26,12 @@ replicates = 12
 TOML
 total=36
 
-dump() {  # every table ordered by key, without wall_s
-  python3 - "$1" <<'PY'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-tables = [("meta", "key"), ("sweeps", "sweep_id"), ("runs", "run_id"),
-          ("milestones", "run_id, kind, fraction"), ("pickups", "run_id, idx"),
-          ("deliveries", "run_id, idx")]
-for table, order in tables:
-    cursor = db.execute(f"SELECT * FROM {table} ORDER BY {order}")
-    names = [d[0] for d in cursor.description]
-    keep = [i for i, n in enumerate(names) if n != "wall_s"]
-    print(table, [names[i] for i in keep])
-    for row in cursor:
-        print(repr([row[i] for i in keep]))
-PY
-}
-query() { python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"; }
 
 "$bin" sweep stop.toml --db reference.sqlite --jobs 1 --quiet 2> reference.log
 
 "$bin" sweep stop.toml --db stopped.sqlite --jobs 2 2> stopped.log &
 pid=$!
-for _ in $(seq 1 3000); do
-  stored=$(grep -oE "[0-9]+/$total runs" stopped.log 2>/dev/null | tail -1 | cut -d/ -f1 || true)
-  [ "${stored:-0}" -ge $((total / 5)) ] && break
-  sleep 0.02
-done
+wait_stored stopped.log "$total" $((total / 5))
 kill -INT "$pid"
 status=0
 wait "$pid" || status=$?
@@ -69,7 +49,5 @@ echo "stopped after $done_runs of $total runs"
 grep -q "$total/$total runs done ($((total - done_runs)) now" resumed.log ||
   { cat resumed.log; echo "FAIL: resume did not run exactly the missing runs"; exit 1; }
 # --jobs 1 reference vs. --jobs 2 + resume: identical apart from wall_s.
-if ! diff <(dump reference.sqlite) <(dump stopped.sqlite) > diff.txt; then
-  head -20 diff.txt; echo "FAIL: resumed store differs from the uninterrupted one"; exit 1
-fi
+same_store reference.sqlite stopped.sqlite "resumed vs uninterrupted"
 echo "PASS: SIGINT at $done_runs/$total, exit 130, resumed store identical"

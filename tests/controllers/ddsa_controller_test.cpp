@@ -7,58 +7,20 @@
 
 #include <vector>
 
+#include "controller_harness.h"
 #include "experiment/result_json.h"
 #include "sim/simulation.h"
 
 namespace sf {
 namespace {
 
-struct DdsaFixture : ::testing::Test {
-  SimConfig config;
-  std::vector<Vec2> food;
-  UniformGrid grid;
-  Perception in;
-  std::int64_t tick = 0;
-  std::uint32_t robot = 0;
-
+struct DdsaFixture : ControllerHarness<DdsaController> {
   void SetUp() override {
     config.swarm.algorithm = Algorithm::kDdsa;
     config.swarm.robots = 3;
+    follow_budget_ticks = 400000;
     set_food({});
     advance(0);
-  }
-  void set_food(std::vector<Vec2> items) {
-    food = std::move(items);
-    grid.rebuild(food, 0.5, {{-7, -7}, {7, 7}});
-  }
-  void advance(std::int64_t ticks) {
-    tick += ticks;
-    in.clock = TickClock::at(tick, 16);
-  }
-  Command step(DdsaController& c, DdsaNest& nest) {
-    Command out;
-    ResourceSensor sensor(grid);
-    in.resources = &sensor;
-    in.in_nest = in.position.norm_sq() < kNestRadius_m * kNestRadius_m;
-    c.step(robot, in, in.in_nest ? &nest : nullptr, out);
-    if (out.set_target) in.target = out.target;
-    in.resources = nullptr;
-    return out;
-  }
-  /// Drives straight at the target at 0.16 m/s until `done`.
-  template <class Done>
-  void follow(DdsaController& c, DdsaNest& nest, Done done, int max_ticks = 400000) {
-    constexpr double kStepM = 0.16 / 16.0;
-    for (int n = 0; n < max_ticks && !done(); ++n) {
-      const Vec2 to = in.target - in.position;
-      if (to.norm() > 0.0) in.heading_rad = to.angle();
-      in.position = to.norm() <= kStepM ? in.target : in.position + to * (kStepM / to.norm());
-      advance(1);
-      step(c, nest);
-    }
-  }
-  std::string_view state(const DdsaController& c) {
-    return DdsaController::state_names()[c.state_index(robot)];
   }
 };
 

@@ -6,59 +6,20 @@
 
 #include <vector>
 
+#include "controller_harness.h"
 #include "experiment/result_json.h"
 #include "sim/simulation.h"
 
 namespace sf {
 namespace {
 
-struct GpfaFixture : ::testing::Test {
-  SimConfig config;
-  std::vector<Vec2> food;
-  UniformGrid grid;
-  Perception in;
-  std::int64_t tick = 0;
-
+struct GpfaFixture : ControllerHarness<GpfaController> {
   void SetUp() override {
     config.swarm.algorithm = Algorithm::kGpfa;
     config.cpfa.rate_site_fidelity = 100.0;     // P(k; 100) ~ 0: never site fidelity
     config.cpfa.rate_laying_pheromone = 100.0;  // never a pheromone
     set_food({});
     advance(0);
-  }
-  void set_food(std::vector<Vec2> items) {
-    food = std::move(items);
-    grid.rebuild(food, 0.5, {{-7, -7}, {7, 7}});
-  }
-  void advance(std::int64_t ticks) {
-    tick += ticks;
-    in.clock = TickClock::at(tick, 16);
-  }
-  Command step(GpfaController& c, GpfaNest& nest) {
-    Command out;
-    ResourceSensor sensor(grid);
-    in.resources = &sensor;
-    in.in_nest = in.position.norm_sq() < kNestRadius_m * kNestRadius_m;
-    c.step(0, in, in.in_nest ? &nest : nullptr, out);
-    if (out.set_target) in.target = out.target;
-    in.resources = nullptr;
-    return out;
-  }
-  /// Moves the robot straight at its target at 0.16 m/s (heading along the motion), one tick at
-  /// a time, until `done` (or a tick budget runs out).
-  template <class Done>
-  void follow(GpfaController& c, GpfaNest& nest, Done done, int max_ticks = 200000) {
-    constexpr double kStepM = 0.16 / 16.0;
-    for (int n = 0; n < max_ticks && !done(); ++n) {
-      const Vec2 to = in.target - in.position;
-      if (to.norm() > 0.0) in.heading_rad = to.angle();
-      in.position = to.norm() <= kStepM ? in.target : in.position + to * (kStepM / to.norm());
-      advance(1);
-      step(c, nest);
-    }
-  }
-  std::string_view state(const GpfaController& c) {
-    return GpfaController::state_names()[c.state_index(0)];
   }
 };
 
