@@ -48,8 +48,8 @@ void NeighbourList::build_sweep(std::span<const Vec2> positions, double radius_m
   build_adjacency(n);
 }
 
-void ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positions,
-                       double radius_sq_m2) {
+std::uint32_t ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positions,
+                                double radius_sq_m2, double contact_sq_m2) {
   const auto n = static_cast<std::uint32_t>(positions.size());
   count_.assign(n, 0);
   ids_.resize(static_cast<std::size_t>(n) * kStride);
@@ -61,12 +61,15 @@ void ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positio
     ids_[robot * kStride + std::min(count_[robot], kCapacity)] = other;
     count_[robot] += within;
   };
+  std::uint32_t touching = 0;
   for (const auto& [i, j] : wider.pairs()) {
-    const auto within =
-        static_cast<std::uint32_t>(distance_sq(positions[i], positions[j]) <= radius_sq_m2);
+    const double d_sq = distance_sq(positions[i], positions[j]);
+    const auto within = static_cast<std::uint32_t>(d_sq <= radius_sq_m2);
+    touching += static_cast<std::uint32_t>(d_sq < contact_sq_m2);
     append(i, j, within);
     append(j, i, within);
   }
+  return touching;
 }
 
 void NeighbourList::build_adjacency(std::uint32_t n) {

@@ -46,7 +46,9 @@ class ReachLists {
  public:
   static constexpr std::uint32_t kCapacity = 12;
 
-  void build(const NeighbourList& wider, std::span<const Vec2> positions, double radius_sq_m2);
+  /// Returns the number of pairs closer than sqrt(contact_sq_m2) (telemetry: touching pairs).
+  std::uint32_t build(const NeighbourList& wider, std::span<const Vec2> positions,
+                      double radius_sq_m2, double contact_sq_m2);
   bool any(std::uint32_t i) const { return count_[i] != 0; }
   /// Robots within the radius of i, ascending (or, past kCapacity, all of wider.of(i)).
   std::span<const std::uint32_t> of(std::uint32_t i, const NeighbourList& wider) const {

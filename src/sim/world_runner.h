@@ -23,6 +23,7 @@
 #include "motion/mover.h"
 #include "motion/physics.h"
 #include "sim/simulation.h"
+#include "sim/state_ticks.h"
 #include "sim/world_state.h"
 
 namespace sf {
@@ -39,7 +40,8 @@ class WorldRunner {
                                               static_cast<double>(config.run.ticks_per_second),
                                               config.arena.forage_half_m())),
         controller_(config, config.swarm.robots),
-        nest_(config) {}
+        nest_(config),
+        state_ticks_(Controller::state_names().size(), initial_states()) {}
 
   RunResult run(const RunHooks* hooks) {
     const bool sampling = hooks && hooks->on_sample && hooks->sample_every_ticks > 0;
@@ -56,7 +58,10 @@ class WorldRunner {
       hooks->on_sample(snapshot());
     RunResult result = world_.result();
     nest_.append_extras(result.extras);
+    if constexpr (requires(const Controller& c) { c.append_extras(result.extras); })
+      controller_.append_extras(result.extras);
     world_.append_motion_extras(result.extras);
+    state_ticks_.append_extras(Controller::state_names(), world_.clock.tick, result.extras);
     return result;
   }
 
@@ -103,6 +108,13 @@ class WorldRunner {
     Command command;
     controller_.step(i, in, in.in_nest ? &nest_ : nullptr, command);
     world_.apply(i, command, mover_constants_);
+    state_ticks_.note(i, controller_.state_index(i), world_.clock.tick);
+  }
+
+  std::vector<std::uint8_t> initial_states() const {
+    std::vector<std::uint8_t> states(world_.robot_count());
+    for (std::uint32_t i = 0; i < world_.robot_count(); ++i) states[i] = controller_.state_index(i);
+    return states;
   }
 
   SceneInfo scene_info() const {
@@ -126,6 +138,7 @@ class WorldRunner {
   MoverConstants mover_constants_;
   Controller controller_;
   Nest nest_;
+  StateTicks state_ticks_;  ///< telemetry: robot-ticks per controller state
   std::vector<std::uint32_t> active_robots_ = std::vector<std::uint32_t>(world_.robot_count());
 };
 

@@ -11,6 +11,34 @@
 namespace sf {
 
 namespace {
+
+/// Pickup-to-delivery time of every delivered resource, in delivery order.
+std::vector<double> carry_durations_s(const std::vector<ResourceEvent>& events) {
+  std::vector<double> picked_at_s;
+  std::vector<double> durations;
+  for (const auto& e : events) {
+    const auto id = static_cast<std::size_t>(e.resource);
+    if (picked_at_s.size() <= id) picked_at_s.resize(id + 1, 0.0);
+    if (e.kind == EventKind::kPickup)
+      picked_at_s[id] = e.time_s;
+    else
+      durations.push_back(e.time_s - picked_at_s[id]);
+  }
+  return durations;
+}
+
+double median_of(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+double mean_of(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
 // The neighbour list is checked (and rebuilt if stale) before contacts push robots apart;
 // its radius is widened by this margin (more than any push in one tick) and users test
 // exact distances.
@@ -24,6 +52,9 @@ constexpr int kContactIterations = 2;
 // Up to this many robots, a sort-and-sweep along x costs less than re-indexing the grid
 // at each rebuild (16 robots: ~0.3k instructions vs ~4k for grid rebuild + queries, callgrind).
 constexpr size_t kAllPairsMaxRobots = 32;
+// Telemetry: two bodies count as touching when their gap is below this (a contact solver
+// leaves touching bodies a hair apart or overlapping).
+constexpr double kTouchingGap_m = 0.002;
 }  // namespace
 
 WorldState::WorldState(const SimConfig& config)
@@ -103,7 +134,9 @@ void WorldState::move_robots() {
   if (neighbours_stale()) find_neighbours();
   resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
                    kContactIterations);
-  in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2());
+  const double touching_m = 2.0 * kRobotRadius_m + kTouchingGap_m;
+  touching_pair_ticks_ += in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2(),
+                                          touching_m * touching_m);
 }
 
 void WorldState::apply_command(std::uint32_t robot, const Command& command,
@@ -218,6 +251,11 @@ void WorldState::append_motion_extras(std::vector<std::pair<std::string, double>
   std::int64_t collisions = 0;
   for (const auto& m : movers) collisions += m.collisions;
   extras.emplace_back("avoidance_manoeuvres", static_cast<double>(collisions));
+  // A robot touching two others counts twice.
+  extras.emplace_back("contact_robot_s", 2.0 * static_cast<double>(touching_pair_ticks_) * dt_s_);
+  const auto carry = carry_durations_s(events);
+  extras.emplace_back("carry_median_s", carry.empty() ? std::nan("") : median_of(carry));
+  extras.emplace_back("carry_mean_s", carry.empty() ? std::nan("") : mean_of(carry));
 }
 
 }  // namespace sf

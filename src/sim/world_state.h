@@ -54,6 +54,8 @@ class WorldState {
   SceneInfo scene_info() const;
   Snapshot snapshot() const;
   RunResult result() const;
+  /// Telemetry of the bodies and resources: avoidance manoeuvres, time in contact,
+  /// pickup-to-delivery durations.
   void append_motion_extras(std::vector<std::pair<std::string, double>>& extras) const;
 
   TickClock clock;
@@ -84,6 +86,7 @@ class WorldState {
   NeighbourList neighbours_;  ///< Verlet list: pairs within reach + skin, rebuilt when stale
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
   ReachLists in_reach_;  ///< robots within proximity reach, after this tick's contacts
+  std::int64_t touching_pair_ticks_ = 0;  ///< telemetry: pairs in contact, summed over ticks
   std::vector<std::uint32_t> sensing_movers_;   ///< step_movers scratch
   std::vector<std::uint32_t> expiring_movers_;  ///< step_movers scratch
   std::vector<std::uint32_t> planning_movers_;  ///< step_movers scratch

@@ -108,7 +108,13 @@ TEST(Physics, ReachListsHoldExactlyTheRobotsWithinReachAscending) {
     wider.build(p, g, 0.52);
     ReachLists reach;
     const double reach_sq = 0.27 * 0.27;
-    reach.build(wider, p, reach_sq);
+    const double contact_sq = 0.17 * 0.17;
+    const std::uint32_t touching = reach.build(wider, p, reach_sq, contact_sq);
+    std::uint32_t expected_touching = 0;
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t j = i + 1; j < p.size(); ++j)
+        expected_touching += distance_sq(p[i], p[j]) < contact_sq;
+    EXPECT_EQ(touching, expected_touching);
     bool overflowed = false;
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       std::vector<std::uint32_t> expected, got;

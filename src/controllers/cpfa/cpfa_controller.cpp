@@ -49,6 +49,12 @@ void cpfa_state_step(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones)
   }
 }
 
+void CpfaController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+  CpfaCounters total;
+  for (const auto& r : robots_) total += r.counters;
+  append_cpfa_counters(total, extras);
+}
+
 void CpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out) {
   const CpfaStep s{constants_, in, out};
   cpfa_state_step(robots_[robot], s, nest ? &nest->pheromones() : nullptr);

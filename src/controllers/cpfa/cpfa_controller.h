@@ -54,6 +54,7 @@ class CpfaController {
   }
   static std::span<const std::string_view> state_names() { return kCpfaStateNames; }
   void fill_snapshot(Snapshot&) const {}
+  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
   const CpfaRobot& robot(std::uint32_t i) const { return robots_[i]; }
 
  private:

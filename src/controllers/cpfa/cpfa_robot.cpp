@@ -81,6 +81,7 @@ bool cpfa_search_target_reached(const CpfaStep& s) {
 }
 
 void cpfa_give_up(CpfaRobot& r, const CpfaStep& s) {
+  ++r.counters.give_ups;
   s.out.go_to(kNestCentre, true);
   r.using_site_fidelity = false;
   r.update_fidelity = false;
@@ -136,6 +137,7 @@ void cpfa_deliver(CpfaRobot& r, const CpfaStep& s, PheromoneList& pheromones) {
                                  ? static_cast<double>(clock.tick / clock.ticks_per_second)
                                  : clock.time_s;
     pheromones.lay(r.site_fidelity, created_s);
+    ++r.counters.pheromones_laid;
   }
 }
 
@@ -147,12 +149,14 @@ bool cpfa_informed_departure(CpfaRobot& r, const CpfaStep& s, const PheromoneLis
     s.out.go_to(r.site_fidelity, false);
     r.informed = true;
     r.using_site_fidelity = true;
+    ++r.counters.site_fidelity_trips;
     return true;
   }
   if (auto site = pheromones.choose(r.rng)) {
     s.out.go_to(*site, false);
     r.informed = true;
     r.using_site_fidelity = false;
+    ++r.counters.pheromone_trips;
     return true;
   }
   return false;
@@ -169,8 +173,20 @@ void cpfa_returning(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones) 
     return;
   }
   if (r.holding_food) cpfa_deliver(r, s, *pheromones);
-  if (!cpfa_informed_departure(r, s, *pheromones)) cpfa_random_departure(r, s);
+  if (!cpfa_informed_departure(r, s, *pheromones)) {
+    cpfa_random_departure(r, s);
+    ++r.counters.random_trips;
+  }
   cpfa_leave_nest(r);
+}
+
+void append_cpfa_counters(const CpfaCounters& total,
+                          std::vector<std::pair<std::string, double>>& extras) {
+  extras.emplace_back("site_fidelity_trips", total.site_fidelity_trips);
+  extras.emplace_back("pheromone_trips", total.pheromone_trips);
+  extras.emplace_back("random_trips", total.random_trips);
+  extras.emplace_back("pheromones_laid", total.pheromones_laid);
+  extras.emplace_back("give_ups", total.give_ups);
 }
 
 }  // namespace sf

@@ -4,7 +4,10 @@
 // uninformed departure, recording). Behaviour: CPFA-ARGoS master, cpfa-argos.md §1.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "controllers/controller.h"
 #include "controllers/cpfa/cpfa_params.h"
@@ -18,6 +21,25 @@ enum class CpfaState : std::uint8_t { kDeparting, kSearching, kReturning, kSurve
 inline constexpr std::array<std::string_view, 4> kCpfaStateNames = {"departing", "searching",
                                                                     "returning", "surveying"};
 
+/// Telemetry of one robot's trips, summed over the swarm into the run's extras. The names and
+/// the places they are counted match the instrumented CPFA-ARGoS runs (data/argos/README.md).
+struct CpfaCounters {
+  std::int32_t site_fidelity_trips = 0;  ///< departures to the robot's own last find
+  std::int32_t pheromone_trips = 0;      ///< departures following a pheromone
+  std::int32_t random_trips = 0;         ///< uninformed departures chosen at the nest
+  std::int32_t pheromones_laid = 0;
+  std::int32_t give_ups = 0;  ///< searches abandoned (p_r)
+
+  CpfaCounters& operator+=(const CpfaCounters& o) {
+    site_fidelity_trips += o.site_fidelity_trips;
+    pheromone_trips += o.pheromone_trips;
+    random_trips += o.random_trips;
+    pheromones_laid += o.pheromones_laid;
+    give_ups += o.give_ups;
+    return *this;
+  }
+};
+
 struct CpfaRobot {
   CpfaState state = CpfaState::kDeparting;
   bool informed = false;  ///< trip to a remembered site or pheromone; persists across trips
@@ -28,6 +50,7 @@ struct CpfaRobot {
   std::int64_t resource_density = 0;   ///< k: resources seen around the last pickup
   std::int64_t search_time = 0;        ///< informed-search steps taken
   int survey_count = 0;
+  CpfaCounters counters;
   Rng rng;
 };
 
@@ -75,5 +98,10 @@ bool cpfa_informed_departure(CpfaRobot& r, const CpfaStep& s, const PheromoneLis
 void cpfa_random_departure(CpfaRobot& r, const CpfaStep& s);
 /// Enters DEPARTING after the trip choice.
 void cpfa_leave_nest(CpfaRobot& r);
+
+/// Appends the counters as "site_fidelity_trips", "pheromone_trips", "random_trips",
+/// "pheromones_laid" and "give_ups".
+void append_cpfa_counters(const CpfaCounters& total,
+                          std::vector<std::pair<std::string, double>>& extras);
 
 }  // namespace sf
