@@ -158,15 +158,25 @@ void add_report_command(CLI::App& app, sf::ReportOptions& options, int& status) 
 void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int& status) {
   CLI::App* command = app.add_subcommand(
       "bench-fidelity",
-      "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
-  options.reference_csv =
-      std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
-  command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)");
-  command->add_option("--runs", options.runs, "number of seeds")->check(integer_in(2, 100000));
-  command->add_option("--first-seed", options.first_seed, "first seed")
+      "compare CPFA with measured ARGoS runs (pickup deciles, state shares, last pickup)");
+  options.data_dir = std::string(SF_SOURCE_DIR) + "/data/argos";
+  command->add_option("--data", options.data_dir,
+                      "reference suite: a folder with manifest.toml (default: data/argos)");
+  command->add_option("--reference", options.reference_csv,
+                      "compare only the last-pickup times of this CSV, default setup");
+  command->add_option("--runs", options.runs, "seeds per configuration (default 100)")
+      ->check(integer_in(2, 100000));
+  command->add_option("--first-seed", options.first_seed, "first seed (default 1001)")
       ->check(integer_in(0, INT64_MAX - 100000));
   command->add_option("-j,--jobs", options.jobs, "threads (default: all cores)")
       ->check(integer_in(0, 1024));
+  command->add_option("--set", options.sets, "override a key in every run, e.g. an option")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_option("--only", options.only, "configurations to run (default: all)")
+      ->allow_extra_args(false);
+  command->add_option("--resamples", options.resamples, "bootstrap resamples (default 2000)")
+      ->check(integer_in(100, 1'000'000));
   command->callback([&] { status = sf::run_fidelity_bench(options); });
 }
 

@@ -10,6 +10,9 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+/// ARGoS's CRadians::RADIANS_TO_DEGREES (180 / pi, rounded once): where swarmforage must round
+/// as ARGoS does, it multiplies by this.
+inline constexpr double kRadiansToDegrees = 180.0 / kPi;
 
 /// Wraps an angle into (-pi, pi]: fmod(a + pi, 2 pi), shifted. For a + pi in (-2 pi, 4 pi),
 /// the common case, fmod's exact remainder is the argument itself or (Sterbenz) the exact

@@ -70,6 +70,13 @@ std::optional<std::string> config_problem(const SimConfig& c) {
   if (auto problem =
           start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m, c.arena))
     return fmt::format("key 'swarm.robots': {}", *problem);
+  // Two neighbours jittered toward each other must not overlap: 2 sqrt(2) jitter of the gap.
+  if (c.swarm.placement != Placement::kRandom &&
+      2.0 * std::sqrt(2.0) * c.swarm.jitter_m >= c.swarm.spacing_m - 2.0 * kRobotRadius_m)
+    return fmt::format(
+        "key 'swarm.jitter_m': {} m would let robots {} m apart overlap; expected less than {} m",
+        c.swarm.jitter_m, c.swarm.spacing_m,
+        (c.swarm.spacing_m - 2.0 * kRobotRadius_m) / (2.0 * std::sqrt(2.0)));
   return std::nullopt;
 }
 

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <utility>
 
+#include "core/rng.h"
+
 namespace sf {
 
 namespace {
@@ -21,6 +23,51 @@ Quartiles quartiles(std::vector<double> values) {
   if (values.empty()) return {};
   std::sort(values.begin(), values.end());
   return {interpolated(values, 0.25), interpolated(values, 0.5), interpolated(values, 0.75)};
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t n = values.size(), mid = n / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  if (n % 2) return values[mid];
+  const double upper = values[mid];
+  const double lower =
+      *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  return 0.5 * (lower + upper);
+}
+
+double mean(std::span<const double> values) {
+  if (values.empty()) return 0.0;
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+Interval bootstrap_interval(std::size_t size_a, std::size_t size_b,
+                            const TwoSampleStatistic& statistic, int resamples, std::uint64_t seed,
+                            double level) {
+  Rng rng(seed);
+  std::vector<double> estimates;
+  estimates.reserve(static_cast<std::size_t>(resamples));
+  std::vector<std::size_t> from_a(size_a), from_b(size_b);
+  for (int r = 0; r < resamples; ++r) {
+    for (auto& i : from_a) i = static_cast<std::size_t>(rng.below(size_a));
+    for (auto& i : from_b) i = static_cast<std::size_t>(rng.below(size_b));
+    estimates.push_back(statistic(from_a, from_b));
+  }
+  std::sort(estimates.begin(), estimates.end());
+  const double tail = 0.5 * (1.0 - level);
+  return {interpolated(estimates, tail), interpolated(estimates, 1.0 - tail)};
+}
+
+Interval bootstrap_median_interval(const std::vector<double>& values, int resamples,
+                                   std::uint64_t seed, double level) {
+  std::vector<double> picked(values.size());
+  return bootstrap_interval(
+      values.size(), 1,
+      [&](const std::vector<std::size_t>& from, const std::vector<std::size_t>&) {
+        for (std::size_t i = 0; i < from.size(); ++i) picked[i] = values[from[i]];
+        return median(picked);
+      },
+      resamples, seed, level);
 }
 
 MannWhitney mann_whitney_u(const std::vector<double>& a, const std::vector<double>& b) {

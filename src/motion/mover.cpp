@@ -8,10 +8,6 @@ namespace sf {
 
 namespace {
 
-// Durations are computed in doubles and rounded up; the epsilon keeps exact quotients
-// (0.08 m at 16 cm/s and 16 tps = 8 ticks) from rounding up by floating-point noise.
-constexpr double kCeilEpsilon = 1e-9;
-
 void push(MoverState& m, PlannedPrimitive p) {
   if (m.queue_size < 2) m.queue[m.queue_size++] = p;
 }
@@ -36,22 +32,32 @@ PlannedPrimitive plan(const MoverState& m, const MoverConstants& c, Vec2 positio
   const Vec2 to_target = m.target - position;
   const double distance = to_target.norm();
   if (distance <= distance_tolerance) return {Primitive::kStop, 0};
-  const double error = wrap_pi(to_target.angle() - heading_rad);
-  if (std::abs(error) > angle_tolerance) return turn_by(c, rad_to_deg(std::abs(error)), error > 0);
+  // As BaseController: (heading - bearing) signed-normalised by whole turns, in degrees by
+  // CRadians::RADIANS_TO_DEGREES; a positive error is a target to the right.
+  double error = heading_rad - to_target.angle();
+  while (error > kPi) error -= kPi - (-kPi);
+  while (error < -kPi) error += kPi - (-kPi);
+  if (std::abs(error) > angle_tolerance)
+    return turn_by(c, std::abs(error) * kRadiansToDegrees, error < 0.0);
   return {Primitive::kForward, forward_ticks(c, distance)};
 }
 
 /// CollisionDetection: an obstacle inside the front cone starts an avoidance turn away from it
-/// and queues a short forward step. Returns true if it fired.
+/// and queues a short forward step. Returns true if it fired. The cone test is ARGoS's, to the
+/// last bit: the vector's angle in degrees (atan2 times CRadians::RADIANS_TO_DEGREES) within
+/// [-cone, +cone], both ends included. A single reading on a cone-edge sensor lands on the
+/// edge up to rounding, which ARGoS decides one way for +37.5 deg and the other for -37.5 deg.
 bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vector) {
   if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0) return false;
-  // Cheap cone test first (most obstacles are beside or behind); the angle only when it fires.
-  if (c.avoid_half_cone_deg < 90.0 &&
+  // Cheap test first (most obstacles are beside or behind); it admits the cone with a margin
+  // and the exact angle decides.
+  if (c.avoid_half_cone_deg < 89.0 &&
       !(obstacle_vector.x > 0.0 &&
-        obstacle_vector.norm() * c.cos_avoid_half_cone <= obstacle_vector.x))
+        obstacle_vector.norm() * c.cos_avoid_half_cone_margin <= obstacle_vector.x))
     return false;
-  const double bearing_deg = rad_to_deg(obstacle_vector.angle());
-  if (std::abs(bearing_deg) > c.avoid_half_cone_deg) return false;
+  const double bearing_deg = obstacle_vector.angle() * kRadiansToDegrees;
+  if (!(-c.avoid_half_cone_deg <= bearing_deg && bearing_deg <= c.avoid_half_cone_deg))
+    return false;
   m.queue_size = 0;
   m.pending_pop = false;
   push(m, {Primitive::kForward, forward_ticks(c, c.avoidance_step_m)});
@@ -68,10 +74,12 @@ MoverConstants make_mover_constants(const MotionParams& params, double ticks_per
   MoverConstants c;
   c.ticks_per_second = ticks_per_second;
   c.forward_speed_mps = params.forward_speed_mps;
+  c.forward_speed_cm_per_s = 100.0 * params.forward_speed_mps;
+  c.rotation_speed_cm_per_s = 100.0 * params.rotation_speed_mps;
   c.rotation_speed_mps = params.rotation_speed_mps;
   c.turn_cm_per_deg = params.turn_cm_per_deg;
   c.avoid_half_cone_deg = params.avoidance_half_cone_deg;
-  c.cos_avoid_half_cone = std::cos(deg_to_rad(params.avoidance_half_cone_deg));
+  c.cos_avoid_half_cone_margin = std::cos(deg_to_rad(params.avoidance_half_cone_deg + 0.01));
   c.avoidance_step_m = params.avoidance_step_m;
   c.forage_half_m = forage_half_m;
   const double forward = c.forward_speed_mps, rotation = c.rotation_speed_mps;
@@ -83,17 +91,17 @@ MoverConstants make_mover_constants(const MotionParams& params, double ticks_per
   return c;
 }
 
+// Both as BaseController rounds them, operation for operation (SetTargetTravelDistance,
+// SetTargetAngleDistance): ceil(tps * cm / (cm/s)).
 std::int32_t forward_ticks(const MoverConstants& c, double distance_m) {
-  const double cm = 100.0 * distance_m;
-  const double speed_cm_per_s = 100.0 * c.forward_speed_mps;
-  return static_cast<std::int32_t>(
-      std::ceil(c.ticks_per_second * cm / speed_cm_per_s - kCeilEpsilon));
+  const double cm = distance_m * 100.0;
+  return static_cast<std::int32_t>(std::ceil((c.ticks_per_second * cm) / c.forward_speed_cm_per_s));
 }
 
 std::int32_t turn_ticks(const MoverConstants& c, double angle_deg) {
-  const double speed_cm_per_s = 100.0 * c.rotation_speed_mps;
-  return static_cast<std::int32_t>(std::ceil(
-      c.ticks_per_second * c.turn_cm_per_deg * angle_deg / speed_cm_per_s - kCeilEpsilon));
+  const double arc_cm = c.turn_cm_per_deg * angle_deg;
+  return static_cast<std::int32_t>(
+      std::ceil((c.ticks_per_second * arc_cm) / c.rotation_speed_cm_per_s));
 }
 
 bool mover_is_idle(const MoverState& m) {

@@ -3,6 +3,7 @@
 // turn-then-drive primitives timed by tick counting and re-planned after each one, plus
 // the foot-bot collision-avoidance manoeuvre. One MoverState per robot; free functions so
 // the hot loop stays on plain data. See docs/fidelity.md "Motion model".
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -43,12 +44,14 @@ struct MoverConstants {
   double ticks_per_second = 16.0;
   double forward_speed_mps = 0.16;
   double rotation_speed_mps = 0.08;
+  double forward_speed_cm_per_s = 16.0;  ///< RobotForwardSpeed as BaseController has it
+  double rotation_speed_cm_per_s = 8.0;  ///< RobotRotationSpeed
   double turn_cm_per_deg = 0.105;
-  double cos_avoid_half_cone = 0.0;
+  double cos_avoid_half_cone_margin = 0.0;  ///< cos(cone + 0.01 deg): the cheap cone test
   double avoid_half_cone_deg = 37.5;
   double avoidance_step_m = 0.08;
   double forage_half_m = 0.0;
-  WheelCommand speeds[4];  ///< wheel speeds of each Primitive, by its value
+  std::array<WheelCommand, 4> speeds;  ///< wheel speeds of each Primitive, by its value
   const MotionParams* params = nullptr;
 };
 MoverConstants make_mover_constants(const MotionParams& params, double ticks_per_second,

@@ -49,7 +49,8 @@ void NeighbourList::build_sweep(std::span<const Vec2> positions, double radius_m
 }
 
 std::uint32_t ReachLists::build(const NeighbourList& wider, std::span<const Vec2> positions,
-                                double radius_sq_m2, double contact_sq_m2) {
+                                double radius_sq_m2, double touching_sq_m2,
+                                std::vector<NeighbourList::Pair>* close, double close_sq_m2) {
   const auto n = static_cast<std::uint32_t>(positions.size());
   count_.assign(n, 0);
   ids_.resize(static_cast<std::size_t>(n) * kStride);
@@ -62,12 +63,15 @@ std::uint32_t ReachLists::build(const NeighbourList& wider, std::span<const Vec2
     count_[robot] += within;
   };
   std::uint32_t touching = 0;
+  if (close) close->clear();
   for (const auto& [i, j] : wider.pairs()) {
     const double d_sq = distance_sq(positions[i], positions[j]);
     const auto within = static_cast<std::uint32_t>(d_sq <= radius_sq_m2);
-    touching += static_cast<std::uint32_t>(d_sq < contact_sq_m2);
+    touching += static_cast<std::uint32_t>(d_sq < touching_sq_m2);
     append(i, j, within);
     append(j, i, within);
+    if (close && d_sq < close_sq_m2) [[unlikely]]
+      close->emplace_back(i, j);
   }
   return touching;
 }

@@ -46,9 +46,12 @@ class ReachLists {
  public:
   static constexpr std::uint32_t kCapacity = 12;
 
-  /// Returns the number of pairs closer than sqrt(contact_sq_m2) (telemetry: touching pairs).
+  /// Returns the number of pairs closer than sqrt(touching_sq_m2) (telemetry: touching pairs).
+  /// With `close` given, also lists there (ascending) the pairs closer than
+  /// sqrt(close_sq_m2): those that may touch within the next tick.
   std::uint32_t build(const NeighbourList& wider, std::span<const Vec2> positions,
-                      double radius_sq_m2, double contact_sq_m2);
+                      double radius_sq_m2, double touching_sq_m2,
+                      std::vector<NeighbourList::Pair>* close = nullptr, double close_sq_m2 = 0.0);
   bool any(std::uint32_t i) const { return count_[i] != 0; }
   /// Robots within the radius of i, ascending (or, past kCapacity, all of wider.of(i)).
   std::span<const std::uint32_t> of(std::uint32_t i, const NeighbourList& wider) const {

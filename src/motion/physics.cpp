@@ -14,12 +14,11 @@ namespace {
 
 constexpr int kSensors = ProximityRing::kSensors;
 constexpr double kSensorSpacing_deg = 360.0 / kSensors;
-constexpr double kFirstSensor_deg = 0.5 * kSensorSpacing_deg;
 constexpr double kSensorsPerRad = kSensors / kTwoPi;
 // The foot-bot IR model: reading 1 up to kSaturation_m, then scale / (d + offset).
-constexpr double kSaturation_m = 0.00989;
+constexpr double kSaturation_m = 0.009889556;  // ARGoS footbot_proximity_default_sensor.cpp
 constexpr double kReadingScale = 0.0100527;
-constexpr double kReadingOffset_m = 0.000163;
+constexpr double kReadingOffset_m = 0.000163144;
 // Slack added to every tabulated window: the bearing approximation's error (0.25 deg) and more.
 constexpr double kWindowMargin_deg = 0.5;
 
@@ -37,12 +36,22 @@ double approximate_atan2(double y, double x) {
   return a * (1.0 - 2.0 * static_cast<double>(y < 0.0));
 }
 
-/// Unit vectors of the sensors in the robot frame (x = forward).
+/// Unit vectors of the sensors in the robot frame (x = forward), computed as ARGoS computes
+/// its readings' angles (ci_footbot_proximity_sensor.cpp: spacing pi/12, the first at half a
+/// spacing, signed-normalised) and their vectors (CVector2(length, angle) = cos, sin times
+/// the length). The rounding matters: the avoidance cone's edges, +-37.5 deg, fall exactly on
+/// two sensors, so whether an obstacle seen by one of them alone is "in front" is decided by
+/// the last bit of its angle (mover.cpp, avoid_collision).
 const std::array<Vec2, kSensors>& sensor_directions() {
   static const std::array<Vec2, kSensors> directions = [] {
     std::array<Vec2, kSensors> d;
-    for (int k = 0; k < kSensors; ++k)
-      d[k] = Vec2::from_polar(1.0, deg_to_rad(kFirstSensor_deg + kSensorSpacing_deg * k));
+    const double spacing = kPi / 12.0;
+    const double start = spacing * 0.5;
+    for (int k = 0; k < kSensors; ++k) {
+      double angle = start + static_cast<double>(k) * spacing;
+      while (angle > kPi) angle -= kPi - (-kPi);
+      d[k] = {std::cos(angle), std::sin(angle)};
+    }
     return d;
   }();
   return directions;
@@ -79,27 +88,26 @@ double overlap_hit_angle_rad(double distance_m, double radius_m) {
 /// floor(x) for x > -64, by truncation (no libm call on baseline x86-64).
 int floor_small(double x) { return static_cast<int>(x + 64.0) - 64; }
 
-/// Distance from a ring sensor to a disc, or -1 if the disc is not hit within range. The
-/// sensor sits at radius_m * u on the body and looks along u; `centre` is the other disc's
-/// centre in the robot frame. With p = centre . u the ray-circle equation reduces to
-/// t^2 + 2 (R - p) t + |centre|^2 - 2 R p = 0.
-double ring_ray_distance(Vec2 u, Vec2 centre, double centre_norm_sq, double radius, double range) {
-  const double p = centre.dot(u);
-  const double c = centre_norm_sq - 2.0 * radius * p;
-  if (c <= 0.0) return 0.0;  // sensor inside the other body (deep overlaps: whatever it faces)
-  const double b = radius - p;
-  if (b >= 0.0) return -1.0;  // looking away from (or tangent to) the other body
-  const double discriminant = b * b - c;
-  if (discriminant < 0.0) return -1.0;
-  const double t = -b - std::sqrt(discriminant);
-  return t <= range ? t : -1.0;
+/// chipmunk's circle segment query (cpShape.c circleSegmentQuery) of the segment a -> b
+/// against a circle: the parameter t in [0, 1] of the first crossing, or -1. A segment that
+/// starts inside the circle has its smaller root below 0 and misses it.
+double segment_circle_t(Vec2 a, Vec2 b, Vec2 centre, double radius) {
+  a -= centre;
+  b -= centre;
+  const double qa = a.dot(a) - 2.0 * a.dot(b) + b.dot(b);
+  const double qb = -2.0 * a.dot(a) + 2.0 * a.dot(b);
+  const double qc = a.dot(a) - radius * radius;
+  const double det = qb * qb - 4.0 * qa * qc;
+  if (det < 0.0) return -1.0;
+  const double t = (-qb - std::sqrt(det)) / (2.0 * qa);
+  return (0.0 <= t && t <= 1.0) ? t : -1.0;
 }
 
 }  // namespace
 
 double proximity_reading(double distance_m) {
   if (distance_m < kSaturation_m) return 1.0;
-  return kReadingScale / (distance_m + kReadingOffset_m);
+  return std::min(1.0, kReadingScale / (distance_m + kReadingOffset_m));  // ARGoS truncates to 1
 }
 
 TickMotion tick_motion(WheelCommand wheels, double dt_s, double wheel_base_m) {
@@ -117,23 +125,69 @@ TickMotion tick_motion(WheelCommand wheels, double dt_s, double wheel_base_m) {
   return m;
 }
 
-std::array<TickMotion, 4> make_tick_motions(const MoverConstants& mover, double dt_s,
-                                            double wheel_base_m) {
-  std::array<TickMotion, 4> motions;
-  for (size_t k = 0; k < motions.size(); ++k)
-    motions[k] = tick_motion(mover.speeds[k], dt_s, wheel_base_m);
-  return motions;
+namespace {
+
+TickMotion motion_of(double advance_m, double turn_rad) {
+  TickMotion m;
+  m.advance_m = advance_m;
+  m.heading_step_rad = turn_rad;
+  if (turn_rad != 0.0) {
+    m.cos_step = std::cos(std::abs(turn_rad));
+    m.sin_step = std::copysign(std::sin(std::abs(turn_rad)), turn_rad);
+  }
+  return m;
+}
+
+/// One tick of chipmunk sub-steps from the converged velocities of `previous` to `current`.
+TickMotion dynamics2d_tick(WheelCommand previous, WheelCommand current, double dt_s,
+                           double wheel_base_m, const MotionParams& p) {
+  const auto linear = [](WheelCommand w) { return 0.5 * (w.left_mps + w.right_mps); };
+  const auto angular = [&](WheelCommand w) { return (w.right_mps - w.left_mps) / wheel_base_m; };
+  const double h = dt_s / static_cast<double>(p.physics_substeps);
+  const double max_dv = p.drive_max_force_n * h / p.robot_mass_kg;
+  double v = linear(previous), w = angular(previous);
+  const double v_target = linear(current), w_target = angular(current);
+  double advance = 0.0, turn = 0.0;
+  for (std::int64_t k = 0; k < p.physics_substeps; ++k) {
+    advance += v * h;  // positions first, with the velocity of the last solve
+    turn += w * h;
+    v += std::clamp(v_target - v, -max_dv, max_dv);
+    w = w_target;
+  }
+  if (v != v_target)
+    throw std::invalid_argument(
+        "motion.drive_max_force_n: too small for the robot to reach its speed within a tick");
+  return motion_of(advance, turn);
+}
+
+}  // namespace
+
+TickMotionTable make_tick_motion_table(const MoverConstants& mover, double dt_s,
+                                       double wheel_base_m) {
+  TickMotionTable table;
+  const MotionParams& p = *mover.params;
+  for (std::size_t previous = 0; previous < 4; ++previous)
+    for (std::size_t current = 0; current < 4; ++current) {
+      const WheelCommand now = mover.speeds[current];
+      table[4 * previous + current] =
+          p.drive_model == DriveModel::kIdeal
+              ? tick_motion(now, dt_s, wheel_base_m)
+              : dynamics2d_tick(mover.speeds[previous], now, dt_s, wheel_base_m, p);
+    }
+  return table;
 }
 
 void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_rad,
                           std::span<Vec2> heading_dirs, std::span<const MoverState> movers,
-                          const std::array<TickMotion, 4>& motions) {
+                          std::span<Primitive> applied, const TickMotionTable& motions) {
   for (size_t i = 0; i < positions.size(); ++i) {
     // No branch on drive or turn (robots interleave them unpredictably): a drive's rotation is
     // the identity and a turn's advance is 0, both exactly. A turn rotates the cached heading
     // vector rather than recompute it from the angle; the two stay within ~1e-13 rad over a
     // run (rounding only), far below any tolerance.
-    const TickMotion& m = motions[static_cast<size_t>(movers[i].wheels)];
+    const Primitive now = movers[i].wheels;
+    const TickMotion& m = motions[tick_motion_index(applied[i], now)];
+    applied[i] = now;
     const Vec2 dir = heading_dirs[i];
     positions[i] += dir * m.advance_m;
     headings_rad[i] = wrap_pi_near(headings_rad[i] + m.heading_step_rad);
@@ -142,11 +196,18 @@ void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_
   }
 }
 
+void keep_inside_arena(std::span<Vec2> positions, double radius_m, double arena_half_m) {
+  const double limit = arena_half_m - radius_m;
+  for (auto& p : positions) {
+    p.x = std::clamp(p.x, -limit, limit);
+    p.y = std::clamp(p.y, -limit, limit);
+  }
+}
+
 void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_half_m,
                       const NeighbourList& near, int iterations) {
   const double min_distance = 2.0 * radius_m;
   const double min_distance_sq = min_distance * min_distance;
-  const double limit = arena_half_m - radius_m;
   for (int it = 0; it < iterations; ++it) {
     bool moved = false;
     for (const auto& [i, j] : near.pairs()) {
@@ -161,23 +222,32 @@ void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_h
       positions[j] += push;
       moved = true;
     }
-    for (auto& p : positions) {
-      p.x = std::clamp(p.x, -limit, limit);
-      p.y = std::clamp(p.y, -limit, limit);
-    }
+    keep_inside_arena(positions, radius_m, arena_half_m);
     if (!moved) break;
   }
 }
 
-ProximityRing::ProximityRing(double radius_m, double range_m)
+ProximityRing::ProximityRing(double radius_m, double range_m, double nose_radius_m,
+                             InsideBody inside)
     : radius_m_(radius_m),
       range_m_(range_m),
+      nose_radius_m_(nose_radius_m),
+      inside_saturated_(inside == InsideBody::kSaturated),
       contact_sq_m2_(4.0 * radius_m * radius_m),
-      reach_sq_m2_((2.0 * radius_m + range_m) * (2.0 * radius_m + range_m)) {
+      reach_sq_m2_((2.0 * radius_m + nose_radius_m + range_m) *
+                   (2.0 * radius_m + nose_radius_m + range_m)),
+      body_reach_sq_m2_((2.0 * radius_m + range_m) * (2.0 * radius_m + range_m)),
+      nose_reach_sq_m2_((radius_m + range_m + nose_radius_m) *
+                        (radius_m + range_m + nose_radius_m)) {
+  const auto& directions = sensor_directions();
+  for (int k = 0; k < kSensors; ++k) {
+    const Vec2 start = directions[k] * radius_m;
+    rays_[k] = {start, start + directions[k] * range_m};
+  }
   const auto in_sensor_spacings = [](double half_rad) {
     return (rad_to_deg(half_rad) + kWindowMargin_deg) / kSensorSpacing_deg;
   };
-  buckets_per_m2_ = kWindowBuckets / (reach_sq_m2_ - contact_sq_m2_);
+  buckets_per_m2_ = kWindowBuckets / (body_reach_sq_m2_ - contact_sq_m2_);
   for (int b = 0; b < kWindowBuckets; ++b) {
     // The window narrows with distance, so a bucket's nearest edge bounds the whole bucket.
     const double nearest_m = std::sqrt(contact_sq_m2_ + b / buckets_per_m2_);
@@ -210,23 +280,81 @@ double ProximityRing::half_window_sensors(double centre_norm_sq) const {
   return overlap_half_window_sensors_[bucket];
 }
 
+void ProximityRing::cast(int first, int count, const RayFrame& frame, Vec2 disc_centre,
+                         double disc_m, std::array<double, kSensors>& nearest_m,
+                         std::uint32_t& seen) const {
+  for (int n = 0, k = first; n < count; ++n, k = k + 1 == kSensors ? 0 : k + 1) {
+    // The ray in the world frame, as ARGoS's proximity sensor casts it: the robot frame's
+    // start and tip rotated by the heading and moved to the robot (exact for heading 0, which
+    // is what keeps the paper grid's start ties as ARGoS breaks them).
+    const Vec2 start = frame.to_world(rays_[k].start), end = frame.to_world(rays_[k].tip);
+    const Vec2 centre_from_start = disc_centre - start;
+    if (centre_from_start.norm_sq() < disc_m * disc_m) {  // the sensor is inside the disc
+      if (inside_saturated_) {
+        nearest_m[k] = 0.0;
+        seen |= 1u << k;
+      }
+      continue;
+    }
+    const double t = segment_circle_t(start, end, disc_centre, disc_m);
+    // ARGoS keeps an intersection only if strictly before the ray's end, and reads the
+    // distance as t times the ray's length.
+    if (t < 0.0 || t >= 1.0) continue;
+    const double d = t * (end - start).norm();
+    const std::uint32_t bit = 1u << k;
+    nearest_m[k] = (seen & bit) ? std::min(nearest_m[k], d) : d;
+    seen |= bit;
+  }
+}
+
+void ProximityRing::cast_nose(const RayFrame& frame, Vec2 nose_world, Vec2 nose_robot_frame,
+                              std::array<double, kSensors>& nearest_m, std::uint32_t& seen) const {
+  const double nose_sq = nose_robot_frame.norm_sq();
+  if (nose_sq > nose_reach_sq_m2_) return;
+  // A radial ray at angle phi from the nose's bearing passes nose_distance * sin(phi) from
+  // its centre, so only |phi| <= asin(nose / distance) can hit (all rays if it covers us).
+  int first = 0, count = kSensors;
+  const double ratio = nose_radius_m_ * nose_radius_m_ / std::max(nose_sq, 1e-300);
+  if (ratio < 1.0) {
+    const double half =
+        (rad_to_deg(std::asin(std::sqrt(ratio))) + kWindowMargin_deg) / kSensorSpacing_deg;
+    const double at =
+        approximate_atan2(nose_robot_frame.y, nose_robot_frame.x) * kSensorsPerRad - 0.5;
+    first = -floor_small(half - at);
+    count = floor_small(at + half) - first + 1;
+    first += kSensors * (first < 0);
+  }
+  cast(first, count, frame, nose_world, nose_radius_m_, nearest_m, seen);
+}
+
 Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
-                                     Vec2 heading_dir,
+                                     std::span<const Vec2> heading_dirs,
                                      std::span<const std::uint32_t> others) const {
   const Vec2 self = positions[robot];
+  const Vec2 heading_dir = heading_dirs[robot];
   const double c = heading_dir.x, s = heading_dir.y;
   const auto& directions = sensor_directions();
+  const RayFrame frame{self, heading_dir};
   // Per sensor the nearest hit: the reading falls with distance (exactly, in floating point
   // too), so the max reading over bodies is the reading of the nearest, and the division is
   // left out of the ray loop. Valid where `seen` has the bit.
   std::array<double, kSensors> nearest_m;
   std::uint32_t seen = 0;
+  const auto to_robot_frame = [&](Vec2 v) { return Vec2{c * v.x + s * v.y, -s * v.x + c * v.y}; };
   for (const std::uint32_t j : others) {
     const Vec2 delta = positions[j] - self;
     const double centre_norm_sq = delta.norm_sq();
     if (centre_norm_sq > reach_sq_m2_) continue;
     // Work in the robot frame, where the sensor origins and directions are constants.
-    const Vec2 centre{c * delta.x + s * delta.y, -s * delta.x + c * delta.y};
+    const Vec2 centre = to_robot_frame(delta);
+    if (nose_radius_m_ > 0.0) {
+      // chipmunk places the gripper disc at the body's position plus the rotated (R, 0).
+      const Vec2 nose =
+          positions[j] + Vec2{radius_m_ * heading_dirs[j].x - 0.0 * heading_dirs[j].y,
+                              radius_m_ * heading_dirs[j].y + 0.0 * heading_dirs[j].x};
+      cast_nose(frame, nose, to_robot_frame(nose - self), nearest_m, seen);
+    }
+    if (centre_norm_sq > body_reach_sq_m2_) continue;
     // Sensors k whose direction lies within the tabulated window around the bearing (a
     // window of 12 or more sensors each side is the whole ring).
     const double half = half_window_sensors(centre_norm_sq);
@@ -238,14 +366,7 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
       count = floor_small(at + half) - first + 1;
       first += kSensors * (first < 0);
     }
-    for (int n = 0, k = first; n < count; ++n, k = k + 1 == kSensors ? 0 : k + 1) {
-      const double t =
-          ring_ray_distance(directions[k], centre, centre_norm_sq, radius_m_, range_m_);
-      if (t < 0.0) continue;
-      const std::uint32_t bit = 1u << k;
-      nearest_m[k] = (seen & bit) ? std::min(nearest_m[k], t) : t;
-      seen |= bit;
-    }
+    cast(first, count, frame, positions[j], radius_m_, nearest_m, seen);
   }
   if (seen == 0) return {};
   Vec2 sum;

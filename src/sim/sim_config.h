@@ -27,6 +27,10 @@ struct SwarmParams {
   std::int64_t robots = 16;
   Placement placement = Placement::kPaperGrid;
   double spacing_m = 0.2;  ///< distance between neighbouring robots at start
+  /// Each grid start position moves by a uniform offset in [-jitter_m, jitter_m] along x and y
+  /// (placement stream): breaks the exact symmetry of a grid, whose deterministic start is
+  /// otherwise decided by floating-point ties (docs/fidelity.md, "Start-up").
+  double jitter_m = 0.0;
 
   void visit_fields(FieldVisitor& v) {
     visit_enum(v, "algorithm", algorithm, kAlgorithmNames, "controller: cpfa, gpfa, arpc or ddsa");
@@ -36,6 +40,8 @@ struct SwarmParams {
         "start: paper-grid (4 groups of 4 rows at (+-1,+-0.5) m), nest (grid at the origin), "
         "random (uniform, non-overlapping)");
     v.real("spacing_m", spacing_m, {0.17, 10.0}, "m", "distance between robots in the start grids");
+    v.real("jitter_m", jitter_m, {0.0, 0.01}, "m",
+           "uniform start offset along x and y of each grid robot (breaks the grid's symmetry)");
   }
 };
 
@@ -48,6 +54,9 @@ struct RunParams {
   double max_time_s = 8000.0;
   std::int64_t ticks_per_second = 16;
   EndCondition end_condition = EndCondition::kAllDelivered;
+  /// End the run once this many resources have been picked up (0: no such limit). For short
+  /// comparison runs: the first k pickups of a run do not depend on what comes after.
+  std::int64_t stop_after_pickups = 0;
 
   void visit_fields(FieldVisitor& v) {
     v.integer("seed", seed, {0, INT64_MAX}, "root seed of every random stream of the run");
@@ -56,6 +65,8 @@ struct RunParams {
               "control/physics rate; must be even (decisions run every tps/2 ticks)");
     visit_enum(v, "end_condition", end_condition, kEndConditionNames,
                "all-delivered (paper) or last-pickup (CPFA-ARGoS ends at the last pickup)");
+    v.integer("stop_after_pickups", stop_after_pickups, {0, INT64_MAX},
+              "end the run at this many pickups (0: off)");
   }
   double dt_s() const { return 1.0 / static_cast<double>(ticks_per_second); }
 };

@@ -49,7 +49,7 @@ class WorldRunner {
     if (sampling) hooks->on_sample(snapshot());
     const auto max_ticks = static_cast<std::int64_t>(
         config_.run.max_time_s * static_cast<double>(config_.run.ticks_per_second));
-    while (world_.clock.tick < max_ticks && !world_.finished(config_.run.end_condition)) {
+    while (world_.clock.tick < max_ticks && !world_.finished(config_.run)) {
       tick();
       if (sampling && world_.clock.tick % hooks->sample_every_ticks == 0)
         hooks->on_sample(snapshot());

@@ -33,6 +33,19 @@ double median_of(std::vector<double> values) {
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+ContactSolverParams contact_solver_params(const SimConfig& config) {
+  const MotionParams& m = config.motion;
+  ContactSolverParams p;
+  p.steps = static_cast<int>(m.physics_substeps);
+  p.iterations = static_cast<int>(m.physics_substeps);  // ARGoS: one attribute for both
+  p.step_s = config.run.dt_s() / static_cast<double>(m.physics_substeps);
+  p.mass_kg = m.robot_mass_kg;
+  p.max_drive_impulse_ns = m.drive_max_force_n * p.step_s;
+  p.friction = m.robot_friction;
+  p.radius_m = kRobotRadius_m;
+  return p;
+}
+
 double mean_of(const std::vector<double>& values) {
   double sum = 0.0;
   for (const double v : values) sum += v;
@@ -61,8 +74,17 @@ WorldState::WorldState(const SimConfig& config)
     : config_(config),
       nest_radius_sq_(kNestRadius_m * kNestRadius_m),
       dt_s_(config.run.dt_s()),
-      proximity_ring_(kRobotRadius_m, config.motion.proximity_range_m),
-      tick_motions_(make_tick_motions(
+      contact_solver_(contact_solver_params(config)),
+      // ARGoS keeps the ring's range and the gripper's radius as float literals (0.1f, 0.01f).
+      proximity_ring_(kRobotRadius_m,
+                      static_cast<double>(static_cast<float>(config.motion.proximity_range_m)),
+                      static_cast<double>(static_cast<float>(config.motion.gripper_radius_m)),
+                      config.motion.sensor_inside_body),
+      mover_speeds_(make_mover_constants(config.motion,
+                                         static_cast<double>(config.run.ticks_per_second),
+                                         config.arena.forage_half_m())
+                        .speeds),
+      tick_motions_(make_tick_motion_table(
           make_mover_constants(config.motion, static_cast<double>(config.run.ticks_per_second),
                                config.arena.forage_half_m()),
           config.run.dt_s(), kWheelBase_m)),
@@ -77,22 +99,32 @@ WorldState::WorldState(const SimConfig& config)
   Rng placement_rng(seed, StreamPurpose::kPlacement);
   const auto poses = start_poses(config.swarm.robots, config.swarm.placement,
                                  config.swarm.spacing_m, config.arena, placement_rng);
+  const double jitter = config.swarm.placement == Placement::kRandom ? 0.0 : config.swarm.jitter_m;
   for (const auto& pose : poses) {
     positions.push_back(pose.position);
+    if (jitter > 0.0)
+      positions.back() +=
+          Vec2{placement_rng.uniform(-jitter, jitter), placement_rng.uniform(-jitter, jitter)};
     headings_rad.push_back(pose.heading_rad);
     heading_dirs.push_back(Vec2::from_polar(1.0, pose.heading_rad));
   }
   const size_t n = positions.size();
   movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
   carried.assign(n, -1);
+  applied_wheels_.assign(n, Primitive::kStop);
+  solver_index_.assign(n, -1);
+  // A pair may touch within a tick if it is closer than contact plus what both can drive.
+  const double close_m =
+      2.0 * kRobotRadius_m + 2.0 * config.motion.forward_speed_mps * config.run.dt_s() + 0.001;
+  close_sq_m2_ = close_m * close_m;
   sensing_movers_.assign(n, 0);
   expiring_movers_.assign(n, 0);
   planning_movers_.assign(n, 0);
   popping_movers_.assign(n, 0);
   // Cells no smaller than a proximity query, and no more than about four per robot, so a
   // small swarm does not pay for clearing thousands of empty cells every tick.
-  neighbour_radius_m_ =
-      2.0 * kRobotRadius_m + config.motion.proximity_range_m + kIndexMargin_m + kVerletSkin_m;
+  neighbour_radius_m_ = 2.0 * kRobotRadius_m + config.motion.gripper_radius_m +
+                        config.motion.proximity_range_m + kIndexMargin_m + kVerletSkin_m;
   const double reach_m = neighbour_radius_m_;
   const double sparse_cell_m = config.arena.size_m / std::sqrt(4.0 * static_cast<double>(n) + 1.0);
   robot_cell_m_ = std::max(reach_m, sparse_cell_m);
@@ -118,9 +150,10 @@ void WorldState::find_neighbours() {
   neighbours_.build(positions, robot_grid_, neighbour_radius_m_);
 }
 
-bool WorldState::finished(EndCondition end) const {
+bool WorldState::finished(const RunParams& run) const {
   const auto total = static_cast<std::int64_t>(resource_positions.size());
-  return end == EndCondition::kLastPickup ? picked_up >= total : delivered >= total;
+  if (run.stop_after_pickups > 0 && picked_up >= run.stop_after_pickups) return true;
+  return run.end_condition == EndCondition::kLastPickup ? picked_up >= total : delivered >= total;
 }
 
 void WorldState::advance_clock() {
@@ -130,13 +163,65 @@ void WorldState::advance_clock() {
 }
 
 void WorldState::move_robots() {
-  integrate_primitives(positions, headings_rad, heading_dirs, movers, tick_motions_);
+  const bool dynamics2d = config_.motion.contact_model == ContactModel::kDynamics2d;
+  if (dynamics2d) gather_contact_bodies();
+  integrate_primitives(positions, headings_rad, heading_dirs, movers, applied_wheels_,
+                       tick_motions_);
+  if (dynamics2d) solve_contacts();
   if (neighbours_stale()) find_neighbours();
-  resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
-                   kContactIterations);
+  if (!dynamics2d)
+    resolve_contacts(positions, kRobotRadius_m, config_.arena.half_m(), neighbours_,
+                     kContactIterations);
+  else
+    keep_inside_arena(positions, kRobotRadius_m, config_.arena.half_m());
   const double touching_m = 2.0 * kRobotRadius_m + kTouchingGap_m;
-  touching_pair_ticks_ += in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2(),
-                                          touching_m * touching_m);
+  touching_pair_ticks_ +=
+      in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2(),
+                      touching_m * touching_m, dynamics2d ? &close_pairs_ : nullptr, close_sq_m2_);
+}
+
+void WorldState::gather_contact_bodies() {
+  solver_bodies_.clear();
+  solver_pairs_.clear();
+  if (close_pairs_.empty() && unsettled_.empty()) return;  // most ticks
+  const auto linear = [](WheelCommand w) { return 0.5 * (w.left_mps + w.right_mps); };
+  const auto angular = [](WheelCommand w) { return (w.right_mps - w.left_mps) / kWheelBase_m; };
+  const auto add = [&](std::uint32_t robot) {
+    if (solver_index_[robot] >= 0) return static_cast<std::uint32_t>(solver_index_[robot]);
+    SolverBody body;
+    body.robot = robot;
+    body.position = positions[robot];
+    // A body that moved freely last tick has the velocity of its wheels (make_tick_motion_table).
+    body.velocity =
+        heading_dirs[robot] * linear(mover_speeds_[static_cast<int>(applied_wheels_[robot])]);
+    const WheelCommand now = mover_speeds_[static_cast<int>(movers[robot].wheels)];
+    body.drive_velocity = heading_dirs[robot] * linear(now);
+    body.spin_rad_per_s = angular(now);
+    solver_index_[robot] = static_cast<std::int32_t>(solver_bodies_.size());
+    solver_bodies_.push_back(body);
+    return static_cast<std::uint32_t>(solver_bodies_.size() - 1);
+  };
+  // Bodies still catching up with their wheels after a contact keep their velocity and impulse.
+  for (const SolverBody& left : unsettled_) {
+    const std::uint32_t k = add(left.robot);
+    solver_bodies_[k].velocity = left.velocity;
+    solver_bodies_[k].drive_impulse = left.drive_impulse;
+  }
+  for (const auto& [i, j] : close_pairs_) {
+    const std::uint32_t a = add(i), b = add(j);
+    solver_pairs_.emplace_back(std::min(a, b), std::max(a, b));
+  }
+}
+
+void WorldState::solve_contacts() {
+  unsettled_.clear();
+  if (solver_bodies_.empty()) return;
+  contact_solver_.solve(solver_bodies_, solver_pairs_);
+  for (const SolverBody& body : solver_bodies_) {
+    positions[body.robot] = body.position;
+    solver_index_[body.robot] = -1;
+    if (distance_sq(body.velocity, body.drive_velocity) > 1e-24) unsettled_.push_back(body);
+  }
 }
 
 void WorldState::apply_command(std::uint32_t robot, const Command& command,
@@ -196,8 +281,8 @@ void WorldState::step_movers(const MoverConstants& mover) {
   for (std::uint32_t k = 0; k < popping; ++k) mover_pop(movers[popping_movers_[k]], mover);
   for (std::uint32_t k = 0; k < sensing; ++k) {
     const std::uint32_t i = sensing_movers_[k];
-    const Vec2 obstacle = proximity_ring_.collision_vector(i, positions, heading_dirs[i],
-                                                           in_reach_.of(i, neighbours_));
+    const Vec2 obstacle =
+        proximity_ring_.collision_vector(i, positions, heading_dirs, in_reach_.of(i, neighbours_));
     mover_step(movers[i], mover, positions[i], headings_rad[i], obstacle);
   }
 }

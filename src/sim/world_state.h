@@ -10,6 +10,7 @@
 #include "controllers/controller.h"
 #include "core/rng.h"
 #include "core/vec2.h"
+#include "motion/contact_solver.h"
 #include "motion/mover.h"
 #include "motion/neighbours.h"
 #include "motion/physics.h"
@@ -28,7 +29,7 @@ class WorldState {
 
   std::uint32_t robot_count() const { return static_cast<std::uint32_t>(positions.size()); }
   bool in_nest(std::uint32_t robot) const { return positions[robot].norm_sq() < nest_radius_sq_; }
-  bool finished(EndCondition end) const;
+  bool finished(const RunParams& run) const;
 
   void advance_clock();
   /// Physics phase: wheel commands of the last tick, contacts, spatial re-index.
@@ -47,7 +48,7 @@ class WorldState {
   /// CPFA collision vector of the proximity ring (robot frame).
   Vec2 proximity(std::uint32_t robot) const {
     if (!in_reach_.any(robot)) return {};  // most robots, most ticks
-    return proximity_ring_.collision_vector(robot, positions, heading_dirs[robot],
+    return proximity_ring_.collision_vector(robot, positions, heading_dirs,
                                             in_reach_.of(robot, neighbours_));
   }
 
@@ -78,6 +79,10 @@ class WorldState {
   bool neighbours_stale() const;
   void apply_command(std::uint32_t robot, const Command& command, const MoverConstants& mover);
   void find_neighbours();
+  /// dynamics2d contacts: the bodies that may touch this tick, as they start it.
+  void gather_contact_bodies();
+  /// ... and their motion through the tick (after the free motion of integrate_primitives).
+  void solve_contacts();
 
   const SimConfig& config_;
   double nest_radius_sq_;
@@ -87,12 +92,22 @@ class WorldState {
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
   ReachLists in_reach_;  ///< robots within proximity reach, after this tick's contacts
   std::int64_t touching_pair_ticks_ = 0;  ///< telemetry: pairs in contact, summed over ticks
+  // dynamics2d contacts (MotionParams::contact_model).
+  ContactSolver contact_solver_;
+  std::vector<NeighbourList::Pair> close_pairs_;   ///< may touch next tick (robot ids)
+  std::vector<SolverBody> solver_bodies_;          ///< this tick's, scratch
+  std::vector<ContactSolver::Pair> solver_pairs_;  ///< indices into solver_bodies_, scratch
+  std::vector<std::int32_t> solver_index_;         ///< robot -> index in solver_bodies_, or -1
+  std::vector<SolverBody> unsettled_;  ///< solved bodies whose velocity is not yet the command
+  double close_sq_m2_ = 0.0;
   std::vector<std::uint32_t> sensing_movers_;   ///< step_movers scratch
   std::vector<std::uint32_t> expiring_movers_;  ///< step_movers scratch
   std::vector<std::uint32_t> planning_movers_;  ///< step_movers scratch
   std::vector<std::uint32_t> popping_movers_;   ///< step_movers scratch
   ProximityRing proximity_ring_;
-  std::array<TickMotion, 4> tick_motions_;  ///< per tick, by the mover's Primitive
+  std::array<WheelCommand, 4> mover_speeds_;  ///< wheel speeds of each Primitive
+  TickMotionTable tick_motions_;           ///< per tick, by the last and this tick's wheel speeds
+  std::vector<Primitive> applied_wheels_;  ///< wheel speeds each body moved with last tick
   GridBounds robot_bounds_;
   double robot_cell_m_;
   double neighbour_radius_m_;

@@ -9,8 +9,11 @@
 namespace sf {
 
 /// Foot-bot geometry (ARGoS footbot_entity.cpp) and the CPFA nest; fixed by the reference.
-inline constexpr double kRobotRadius_m = 0.085;
-inline constexpr double kWheelBase_m = 0.14;
+/// ARGoS's foot-bot BODY_RADIUS, a float literal (0.085036758f) as ARGoS stores it: ray casts
+/// and contacts then round as ARGoS's do.
+inline constexpr double kRobotRadius_m = static_cast<double>(0.085036758f);
+/// ARGoS FOOTBOT_INTERWHEEL_DISTANCE, also a float literal (0.14f).
+inline constexpr double kWheelBase_m = static_cast<double>(0.14f);
 inline constexpr double kNestRadius_m = 0.25;
 /// CPFA keeps targets this far inside the arena edge (arena/2 - body radius).
 inline constexpr double kForageMargin_m = 0.085;

@@ -18,7 +18,14 @@ struct MoverFixture : ::testing::Test {
   Rng rng{1};
   Vec2 position{0.0, 0.0};
   double heading = 0.0;
-  std::array<TickMotion, 4> motions = make_tick_motions(c, 1.0 / 16.0, 0.14);
+  TickMotionTable motions = make_tick_motion_table(c, 1.0 / 16.0, 0.14);
+  Primitive applied = Primitive::kStop;  ///< what the body moved with last tick
+
+  /// The drive model (and anything else in params) changed: derive the constants again.
+  void remake() {
+    c = make_mover_constants(params, 16.0, 6.915);
+    motions = make_tick_motion_table(c, 1.0 / 16.0, 0.14);
+  }
 
   /// Runs the mover for one tick and integrates its output (no obstacles).
   void tick(Vec2 obstacle = {}) {
@@ -27,9 +34,11 @@ struct MoverFixture : ::testing::Test {
     double h[1] = {heading};
     Vec2 dir[1] = {Vec2::from_polar(1.0, heading)};
     const MoverState movers[1] = {m};
-    integrate_primitives(p, h, dir, movers, motions);
+    Primitive last[1] = {applied};
+    integrate_primitives(p, h, dir, movers, last, motions);
     position = p[0];
     heading = h[0];
+    applied = last[0];
   }
 };
 
@@ -40,6 +49,8 @@ TEST_F(MoverFixture, PrimitiveDurationsFollowTheReferenceRounding) {
 }
 
 TEST_F(MoverFixture, ForwardStepTakesTwoIdleTicksThenCoastsOneExtraTick) {
+  params.drive_model = DriveModel::kIdeal;
+  remake();
   mover_set_target(m, c, {0.08, 0.0}, false, position, rng);
   int moving = 0, idle_before = 0;
   for (int t = 0; t < 20; ++t) {
@@ -55,6 +66,9 @@ TEST_F(MoverFixture, ForwardStepTakesTwoIdleTicksThenCoastsOneExtraTick) {
 }
 
 TEST_F(MoverFixture, TurnUnderRotatesWithTheReferenceConstant) {
+  params.drive_model = DriveModel::kIdeal;
+  params.coast_tick_turns = false;
+  remake();
   mover_set_target(m, c, {0.0, 1.0}, false, position, rng);  // 90 degrees left
   for (int t = 0; t < 2 + 19; ++t) tick();                   // plan, pop, 19 ticks
   EXPECT_NEAR(rad_to_deg(heading), 19 * 0.0625 * 0.16 / 0.14 * 180.0 / kPi, 1e-9);
@@ -91,13 +105,46 @@ TEST_F(MoverFixture, TargetOutsideForageSquareBecomesPositionWithRightTurn) {
   EXPECT_EQ(m.current, Primitive::kTurnRight);
 }
 
-TEST_F(MoverFixture, SmallHeadingErrorsConvergeInsteadOfOscillating) {
-  // 0.108 rad: with a coasting turn the 3-tick minimum (0.214 rad) overshoots to -0.106 and back.
+/// 0.108 rad: a coasting turn's 3-tick minimum (0.214 rad) overshoots to -0.106 and back.
+bool drives_off_with_heading_error(MoverFixture& f, double error_rad) {
   const double bearing = 2.398;
-  heading = bearing - 0.108;
-  mover_set_target(m, c, position + Vec2::from_polar(5.0, bearing), true, position, rng);
-  for (int t = 0; t < 60; ++t) tick();
-  EXPECT_GT(distance(position, {0, 0}), 0.3);  // it drove off
+  f.heading = bearing - error_rad;
+  mover_set_target(f.m, f.c, f.position + Vec2::from_polar(5.0, bearing), true, f.position, f.rng);
+  for (int t = 0; t < 60; ++t) f.tick();
+  return distance(f.position, {0, 0}) > 0.3;
+}
+
+TEST_F(MoverFixture, CoastingTurnsTrapIdealBodiesButNotDynamics2dOnes) {
+  // The reference's coast tick on turns (default) with the dynamics2d drive: converges.
+  EXPECT_TRUE(drives_off_with_heading_error(*this, 0.108));
+}
+
+TEST_F(MoverFixture, CoastingTurnsWithIdealKinematicsOscillateForever) {
+  params.drive_model = DriveModel::kIdeal;
+  remake();
+  EXPECT_FALSE(drives_off_with_heading_error(*this, 0.108));  // the limit cycle
+  params.coast_tick_turns = false;
+  remake();
+  EXPECT_TRUE(drives_off_with_heading_error(*this, 0.108));
+}
+
+TEST_F(MoverFixture, ASingleReadingOnTheLeftConeEdgeSensorFiresButOnTheRightOneDoesNot) {
+  // ARGoS rounds the collision angle of sensor 2 (+37.5 deg) to 37.49999999999999 (inside the
+  // closed cone) and of sensor 21 (-37.5 deg) to -37.50000000000001 (outside).
+  const double spacing = kPi / 12.0;
+  const auto sensor = [&](int k) {
+    double a = spacing * 0.5 + k * spacing;
+    if (a > kPi) a -= 2.0 * kPi;
+    return Vec2{std::cos(a), std::sin(a)} * (0.31 / 24.0);
+  };
+  mover_set_target(m, c, {1.0, 0.0}, false, position, rng);
+  mover_step(m, c, position, heading, sensor(2));
+  EXPECT_EQ(m.collisions, 1);
+  EXPECT_EQ(m.current, Primitive::kTurnRight);
+  EXPECT_EQ(m.ticks_left + 1, turn_ticks(c, 75.0));
+  MoverState other;
+  mover_step(other, c, position, heading, sensor(21));
+  EXPECT_EQ(other.collisions, 0);
 }
 
 TEST_F(MoverFixture, StopCancelsRunningPrimitive) {
