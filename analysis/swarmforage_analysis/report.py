@@ -2,7 +2,7 @@
 
 import os
 
-from swarmforage_analysis import render
+from swarmforage_analysis import output_dir, render
 from swarmforage_analysis.comparisons import comparisons_caption, pairwise_table
 from swarmforage_analysis.document import Report, Section, Table
 from swarmforage_analysis.errors import ReportError
@@ -10,26 +10,20 @@ from swarmforage_analysis.exp1 import exp1_section
 from swarmforage_analysis.exp2 import exp2_section
 from swarmforage_analysis.exp3 import exp3_section
 from swarmforage_analysis.model import ARENA, COUNT, prepare
-from swarmforage_analysis.store import list_sweeps, load_sweep, open_store, select_sweep
+from swarmforage_analysis.store import list_sweeps, load_sweep, open_store, quote, select_sweep
 from swarmforage_analysis.summary import metadata_section, summary_section
 
 
 def load(store_path, selector):
-    """Opens the store and loads the selected sweep (ReportError on any bad input)."""
+    """Opens the store and loads the selected sweep (ReportError on any bad input, its message
+    starting with the store's name)."""
     connection = open_store(store_path)
     try:
         return load_sweep(connection, select_sweep(list_sweeps(connection), selector))
+    except ReportError as error:
+        raise ReportError(f"{quote(store_path)}: {error}") from None
     finally:
         connection.close()
-
-
-def _prepare_out_dir(out_dir):
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):
-        raise ReportError(f"{out_dir}: exists and is not a directory")
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-    except OSError as error:
-        raise ReportError(f"{out_dir}: cannot create the output directory: {error}") from None
 
 
 def _comparison_section(comparisons, design, welch):
@@ -60,12 +54,21 @@ def experiment_sections(data, done, design, out_dir, welch):
 
 
 def build_report(store_path, out_dir, selector=None, welch=True):
-    """Writes report.html, report.md, every figure (PNG + SVG) and table (CSV) into out_dir."""
-    if os.path.exists(out_dir) and not os.path.isdir(out_dir):  # before reading the store
-        raise ReportError(f"{out_dir}: exists and is not a directory")
+    """Writes report.html, report.md, every figure (PNG + SVG) and table (CSV) into out_dir.
+
+    The report is written into a temporary folder beside out_dir and renamed into place when
+    it is complete (output_dir.py), so out_dir always holds one whole report: the previous one
+    until the new one is done. Everything is checked before anything is written."""
+    target = output_dir.check(out_dir, store_path)  # before reading the store
     data = load(store_path, selector)
     done, design = prepare(data)
-    _prepare_out_dir(out_dir)
+    with output_dir.Staging(target) as staging:
+        report = _write(data, done, design, staging.path, welch)
+        staging.commit()
+    return report
+
+
+def _write(data, done, design, out_dir, welch):
     report = Report(f"swarmforage report: sweep {data.info.name} (id {data.info.sweep_id})")
     report.sections.append(metadata_section(data, design, welch))
     report.sections.append(summary_section(data, done, design))

@@ -46,37 +46,75 @@ class SweepData:
         self.n_stored_runs = len(self.runs)  # before any de-duplication
 
 
+INTEGER_RUN_COLUMNS = ("run_id", "sweep_id", "cell_index", "replicate", "seed")
+REAL_RUN_COLUMNS = ("sim_time_s",)
+OPTIONAL_REAL_RUN_COLUMNS = ("last_pickup_s", "completion_s")
+NUMERIC_AXIS_COLUMNS = ("resources.count", "arena.size_m", "swarm.robots")
+TEXT_RUN_COLUMNS = ("status", "swarm.algorithm")
+
+
 def open_store(path):
-    """Opens the store read-only; ReportError if it is missing, not SQLite, or has no runs."""
+    """Opens the store read-only; ReportError if it is missing, not SQLite, or has no runs.
+
+    Reads happen in one transaction (one snapshot of a store a sweep is still writing)."""
+    shown = quote(path)
+    if not os.path.lexists(path) or (os.path.islink(path) and not os.path.exists(path)):
+        raise ReportError(f"{shown}: no such store file")
     if not os.path.isfile(path):
-        raise ReportError(f"{path}: no such store file")
+        raise ReportError(f"{shown}: not a regular file; a store is an SQLite file")
     with open(path, "rb") as handle:
         if handle.read(len(SQLITE_MAGIC)) != SQLITE_MAGIC:
-            raise ReportError(f"{path}: not an SQLite database")
+            raise ReportError(f"{shown}: not an SQLite database")
     # Read-write but query-only when the file allows: closing the last connection then removes
     # the -wal/-shm files, as it does for a writer (a read-only connection leaves them behind).
     writable = os.access(path, os.W_OK)
     uri = "file:" + urllib.parse.quote(os.path.abspath(path)) + ("?mode=rw" if writable else "?mode=ro")
     # SQLite may create -wal/-shm files while reading a WAL store; a bad file keeps none.
-    new_side_files = [path + suffix for suffix in ("-wal", "-shm") if not os.path.exists(path + suffix)]
+    # SQLite follows a symbolic link and keeps its side files beside the target; only files that
+    # did not exist (not even as a dangling link) are removed again.
+    target = os.path.realpath(path)
+    new_side_files = [target + suffix for suffix in ("-wal", "-shm")
+                      if not os.path.lexists(target + suffix)]
     connection = None
     try:
-        connection = sqlite3.connect(uri, uri=True)
+        connection = sqlite3.connect(uri, uri=True, isolation_level=None)
         connection.execute("PRAGMA query_only = 1")
+        connection.execute("BEGIN")
         tables = {row[0] for row in connection.execute(
             "SELECT name FROM sqlite_master WHERE type='table'")}
     except sqlite3.Error as error:
         if connection is not None:
             connection.close()
         for side_file in new_side_files:
-            if os.path.exists(side_file):
+            if os.path.lexists(side_file):
                 os.remove(side_file)
-        raise ReportError(f"{path}: cannot read the store: {error}") from None
+        raise ReportError(f"{shown}: cannot read the store: {error}") from None
+    if "evolutions" in tables:
+        connection.close()
+        raise ReportError(f"{shown}: an evolve checkpoint store (written by swarmforage evolve), "
+                          "not a sweep result store")
     for table in ("runs", "sweeps"):
         if table not in tables:
             connection.close()
-            raise ReportError(f"{path}: not a swarmforage store (no {table} table)")
+            raise ReportError(f"{shown}: not a swarmforage store (no {table} table)")
     return connection
+
+
+def quote(text, limit=200):
+    """User input as errors quote it: control characters spelled out, at most `limit` chars."""
+    out = []
+    for char in str(text):
+        code = ord(char)
+        if char == "\n":
+            out.append("\\n")
+        elif char == "\r":
+            out.append("\\r")
+        elif char != "\t" and (code < 0x20 or code == 0x7f):
+            out.append(f"\\x{code:02x}")
+        else:
+            out.append(char)
+    line = "".join(out)
+    return line if len(line) <= limit else line[:limit - 3] + "..."
 
 
 def list_sweeps(connection):
@@ -91,8 +129,19 @@ def list_sweeps(connection):
 
 def _sweep_from_row(row):
     values = dict(zip(SWEEP_COLUMNS, row))
+    for column in ("sweep_id", "replicates", "seed", "total_runs"):
+        if not isinstance(values[column], int) or isinstance(values[column], bool):
+            raise ReportError(f"damaged store: sweeps.{column} of sweep "
+                              f"{quote(values['sweep_id'])} is {quote(repr(values[column]))}, "
+                              "not an integer")
+    for column in ("name", "sweep_hash"):
+        if not isinstance(values[column], str):
+            raise ReportError(f"damaged store: sweeps.{column} of sweep {values['sweep_id']} is "
+                              f"{quote(repr(values[column]))}, not text")
+    for column in ("file_path", "base_config"):
+        values[column] = "" if values[column] is None else str(values[column])
     try:
-        axes = json.loads(values["axes"]) if values["axes"] else {}
+        axes = json.loads(values["axes"]) if isinstance(values["axes"], str) else {}
     except json.JSONDecodeError:
         axes = {}
     values["axes"] = axes if isinstance(axes, dict) else {}
@@ -114,7 +163,7 @@ def select_sweep(sweeps, selector):
     else:
         matches = [s for s in sweeps if s.name == selector]
     if not matches:
-        raise ReportError(f"no sweep '{selector}' in the store (it holds {listing})")
+        raise ReportError(f"no sweep '{quote(selector)}' in the store (it holds {quote(listing, 400)})")
     return matches[-1]  # a name used twice: the newest sweep
 
 
@@ -128,11 +177,61 @@ def load_sweep(connection, info):
     missing = [c for c in REQUIRED_RUN_COLUMNS if c not in runs.columns]
     if missing:
         raise ReportError(f"runs table lacks column(s) {', '.join(missing)}")
-    data = SweepData(info, runs, _load_milestones(connection, info.sweep_id),
-                     _schema_version(connection))
+    _check_runs(runs)
+    milestones = _load_milestones(connection, info.sweep_id)
+    _check_milestones(milestones)
+    data = SweepData(info, runs, milestones, _schema_version(connection))
     if data.milestones.empty:
         data.notes.append("The store holds no milestones for this sweep.")
     return data
+
+
+def _bad_value(table, column, frame, mask, expected):
+    row = frame[mask].iloc[0]
+    where = f"run {row['run_id']}" if "run_id" in frame.columns else "a row"
+    return ReportError(f"damaged store: {table}.{column} of {quote(where)} is "
+                       f"{quote(repr(row[column]))}, {expected}")
+
+
+def _numeric(frame, column, table, nullable, integer=False):
+    """Coerces `column` to numbers in place; ReportError naming the first bad value."""
+    values = pd.to_numeric(frame[column], errors="coerce")
+    bad = values.isna() & (frame[column].notna() | (not nullable))
+    if integer:
+        bad |= values.notna() & (values != values.round())
+    if bad.any():
+        raise _bad_value(table, column, frame, bad,
+                         "not an integer" if integer else "not a number")
+    frame[column] = values
+
+
+def _check_runs(runs):
+    """Every value the report computes with has its type (a hand-edited store may not)."""
+    for column in INTEGER_RUN_COLUMNS:
+        _numeric(runs, column, "runs", nullable=False, integer=True)
+    for column in REAL_RUN_COLUMNS:
+        _numeric(runs, column, "runs", nullable=False)
+    for column in OPTIONAL_REAL_RUN_COLUMNS + tuple(c for c in NUMERIC_AXIS_COLUMNS
+                                                    if c in runs.columns):
+        _numeric(runs, column, "runs", nullable=True)
+    for column in TEXT_RUN_COLUMNS:
+        bad = ~runs[column].map(lambda v: isinstance(v, str))
+        if bad.any():
+            raise _bad_value("runs", column, runs, bad, "not text")
+    duplicate = runs.duplicated(subset=["run_index"]) if "run_index" in runs.columns else None
+    if duplicate is not None and duplicate.any():
+        raise _bad_value("runs", "run_index", runs, duplicate, "stored twice")
+
+
+def _check_milestones(milestones):
+    if milestones.empty:
+        return
+    _numeric(milestones, "run_id", "milestones", nullable=False, integer=True)
+    _numeric(milestones, "fraction", "milestones", nullable=False)
+    _numeric(milestones, "time_s", "milestones", nullable=True)
+    bad = ~milestones["kind"].map(lambda v: isinstance(v, str))
+    if bad.any():
+        raise _bad_value("milestones", "kind", milestones, bad, "not text")
 
 
 def _load_milestones(connection, sweep_id):

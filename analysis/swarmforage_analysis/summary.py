@@ -55,6 +55,9 @@ def summary_table(data, done, design):
         row.update(_quantiles(finished["completion_s"], "completion"))
         row.update(_quantiles(finished["last_pickup_s"], "last_pickup"))
         rows.append(row)
+    if not rows:  # no run stored yet (the first minutes of a sweep)
+        columns = keys + ["n_runs", "n_done", "n_complete", "n_reached_100"]
+        return pd.DataFrame(columns=columns)
     frame = pd.DataFrame(rows)
     order = {a: i for i, a in enumerate(design.algorithms)}
     frame["_order"] = frame["algorithm"].map(order).fillna(len(order))

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "experiment/config.h"
 #include "experiment/evolve_command.h"
 #include "experiment/export_command.h"
+#include "experiment/file_io.h"
 #include "experiment/fidelity_bench.h"
 #include "experiment/report_command.h"
 #include "experiment/run_command.h"
@@ -31,14 +33,53 @@ CLI::Validator integer_in(std::int64_t min, std::int64_t max) {
         const auto [stop, error] = std::from_chars(text.data(), end, value);
         if (!text.empty() && error == std::errc() && stop == end && value >= min && value <= max)
           return {};
-        return fmt::format("expected an integer in [{}, {}], got '{}'", min, max, text);
+        return fmt::format("expected an integer in [{}, {}], got '{}'", min, max,
+                           sf::quote_input(text));
       },
       "");
 }
 
+/// Path options: an empty value is an error, not "no file" (--events "" wrote nothing).
+CLI::Validator path_given(const char* what = "a file name") {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        return text.empty() ? fmt::format("expected {}, got an empty string", what) : "";
+      },
+      "");
+}
+
+/// Text values quoted in CLI11's own messages are cut like every other quote.
+CLI::Validator member_of(std::vector<std::string> names) {
+  return CLI::Validator(
+      [names](std::string& text) -> std::string {
+        for (const auto& name : names)
+          if (text == name) return {};
+        std::string list;
+        for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+        return fmt::format("expected one of {}, got '{}'", list, sf::quote_input(text));
+      },
+      "");
+}
+
+/// CLI::ExistingFile with the name quoted like every other input (cut, one line).
+CLI::Validator existing_file() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        if (path.empty()) return "expected a file name, got an empty string";
+        std::error_code error;
+        const auto status = std::filesystem::status(path, error);
+        if (status.type() == std::filesystem::file_type::not_found)
+          return fmt::format("File does not exist: {}", sf::quote_input(path));
+        if (std::filesystem::is_directory(status))
+          return fmt::format("File is actually a directory: {}", sf::quote_input(path));
+        return {};
+      },
+      "FILE");
+}
+
 void add_config_source(CLI::App& command, sf::ConfigSource& source) {
   command.add_option("file", source.file, "experiment file (TOML); default: built-in paper setup")
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   command.add_option("--set", source.overrides, "override a key, e.g. --set arena.size_m=10")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -46,22 +87,35 @@ void add_config_source(CLI::App& command, sf::ConfigSource& source) {
 
 void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
   CLI::App* command = app.add_subcommand("run", "simulate one run and print its result");
+  static std::string events, replay;
   add_config_source(*command, run.source);
   command->add_option("--seed", run.source.seed, "root seed (overrides run.seed)")
       ->check(integer_in(0, INT64_MAX));
   command->add_flag("--json", run.json, "print one JSON object");
-  command->add_option("--events", run.events_csv, "write every pickup and delivery to a CSV file");
+  CLI::Option* events_option =
+      command
+          ->add_option("--events", events,
+                       "write every pickup and delivery to a CSV file (- = standard output)")
+          ->check(path_given());
   command->add_flag("--print-config", run.print_config,
                     "print the resolved configuration and exit");
   command->add_flag("-q,--quiet", run.quiet, "print nothing on success");
   command->add_flag("-v,--verbose", run.verbose, "also print algorithm telemetry");
-  command->add_option("--replay", run.replay_html,
-                      "write a self-contained HTML replay of the run to this file");
+  CLI::Option* replay_option =
+      command
+          ->add_option("--replay", replay,
+                       "write a self-contained HTML replay of the run to this file (- = standard "
+                       "output)")
+          ->check(path_given());
   command
       ->add_option("--replay-every-ticks", run.replay_every_ticks,
                    "replay sampling interval in ticks (default 8 = 0.5 s at 16 tps)")
       ->check(integer_in(1, 1'000'000));
-  command->callback([&] { status = sf::run_command(run); });
+  command->callback([&, events_option, replay_option] {
+    if (events_option->count()) run.events_csv = events;
+    if (replay_option->count()) run.replay_html = replay;
+    status = sf::run_command(run);
+  });
 }
 
 void add_frames_command(CLI::App& app, sf::ConfigSource& source, sf::FramesOptions& frames,
@@ -73,11 +127,18 @@ void add_frames_command(CLI::App& app, sf::ConfigSource& source, sf::FramesOptio
       ->check(integer_in(0, INT64_MAX));
   command->add_option("--at", frames.at, "times, e.g. 0.25m,1.25m,2m,30s (units s, m/min, h)")
       ->required();
-  command->add_option("--out", frames.out_dir, "output directory (created if missing)")->required();
+  command->add_option("--out", frames.out_dir, "output directory (created if missing)")
+      ->required()
+      ->check(path_given("a directory name"));
   command->add_option("--width", frames.width_px, "image side in pixels (64..8192, default 800)");
   command->add_option("--hide", frames.hide, "layers to leave out, e.g. trails,heatmap");
   command->callback([&] {
-    status = sf::frames_command(sf::resolve_config(source), frames, std::cout, std::cerr);
+    const sf::SimConfig config = sf::resolve_config(source);
+    sf::check_output_dir("--out", frames.out_dir);
+    if (!source.file.empty())
+      sf::check_distinct_paths({{"the experiment file", source.file}}, {},
+                               {{"--out", frames.out_dir}});
+    status = sf::frames_command(config, frames, std::cout, std::cerr);
   });
 }
 
@@ -86,8 +147,10 @@ void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
       app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
   command->add_option("file", sweep.file, "sweep file (TOML)")
       ->required()
-      ->check(CLI::ExistingFile);
-  command->add_option("--db", sweep.db, "result store (SQLite), created if missing")->required();
+      ->check(existing_file());
+  command->add_option("--db", sweep.db, "result store (SQLite), created if missing")
+      ->required()
+      ->check(path_given());
   command->add_option("-j,--jobs", sweep.jobs, "worker threads (default: all cores)")
       ->check(integer_in(0, 1024));
   command->add_option("--replicates", sweep.replicates, "replicates per cell (overrides the file)")
@@ -107,9 +170,10 @@ void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
       "evolve", "evolve controller parameters with a genetic algorithm (resumable)");
   command->add_option("file", evolve.file, "evolve file (TOML)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_file());
   command->add_option("--db", evolve.db, "checkpoint store (SQLite), created if missing")
-      ->required();
+      ->required()
+      ->check(path_given());
   command->add_option("-j,--jobs", evolve.jobs, "threads (per rank under MPI; default: all cores)")
       ->check(integer_in(0, 1024));
   command->add_option("--generations", evolve.generations,
@@ -121,7 +185,8 @@ void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
   command->add_option("--set", evolve.sets, "override a base key, e.g. --set run.max_time_s=900")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  command->add_option("--best-out", evolve.best_out, "also write the best genome (TOML) here");
+  command->add_option("--best-out", evolve.best_out, "also write the best genome (TOML) here")
+      ->check(path_given());
   command->add_flag("--force-new-evolution", evolve.force_new_evolution,
                     "add this evolution to a store that holds a different one");
   command->add_flag("-q,--quiet", evolve.quiet, "no per-generation progress");
@@ -131,8 +196,10 @@ void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
 
 void add_export_command(CLI::App& app, sf::ExportOptions& options, int& status) {
   CLI::App* command = app.add_subcommand("export", "write every table of a result store as CSV");
-  command->add_option("db", options.db, "result store")->required();
-  command->add_option("--csv", options.csv_dir, "output directory")->required();
+  command->add_option("db", options.db, "result store")->required()->check(path_given());
+  command->add_option("--csv", options.csv_dir, "output directory")
+      ->required()
+      ->check(path_given("a directory name"));
   command->callback([&] { status = sf::run_export_command(options); });
 }
 
@@ -144,11 +211,14 @@ std::string analysis_dir() {
 void add_report_command(CLI::App& app, sf::ReportOptions& options, int& status) {
   CLI::App* command =
       app.add_subcommand("report", "figures and tables of the paper from a result store (Python)");
-  command->add_option("db", options.db, "result store")->required();
-  command->add_option("--out", options.out_dir, "output directory")->required();
-  command->add_option("--sweep", options.sweep, "sweep name or id (default: the only one)");
+  command->add_option("db", options.db, "result store")->required()->check(path_given());
+  command->add_option("--out", options.out_dir, "output directory")
+      ->required()
+      ->check(path_given("a directory name"));
+  command->add_option("--sweep", options.sweep, "sweep name or id (default: the only one)")
+      ->check(path_given("a sweep name or id"));
   command->add_option("--t-test", options.t_test, "welch (default) or student")
-      ->check(CLI::IsMember({"welch", "student"}));
+      ->check(member_of({"welch", "student"}));
   command->callback([&] {
     options.analysis_dir = analysis_dir();
     status = sf::run_report_command(options);
@@ -161,7 +231,8 @@ void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int&
       "compare CPFA with measured ARGoS runs (median, quartiles, Mann-Whitney U)");
   options.reference_csv =
       std::string(SF_SOURCE_DIR) + "/../shared/data/argos-cpfa-random48-14x14.csv";
-  command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)");
+  command->add_option("--reference", options.reference_csv, "ARGoS measurements (CSV)")
+      ->check(path_given());
   command->add_option("--runs", options.runs, "number of seeds")->check(integer_in(2, 100000));
   command->add_option("--first-seed", options.first_seed, "first seed")
       ->check(integer_in(0, INT64_MAX - 100000));
@@ -179,7 +250,7 @@ bool reject_unknown_command(CLI::App& app, int argc, char** argv) {
     names += (names.empty() ? "" : ", ") + command->get_name();
   }
   std::fprintf(stderr, "swarmforage: unknown command '%s' (expected one of %s; see --help)\n",
-               argv[1], names.c_str());
+               sf::quote_input(argv[1]).c_str(), names.c_str());
   return true;
 }
 
@@ -215,13 +286,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "swarmforage: %s (see --help)\n", sf::one_line(e.what()).c_str());
+    std::fprintf(stderr, "swarmforage: %s (see --help)\n", sf::error_line(e.what()).c_str());
     return 2;
   } catch (const sf::ConfigError& e) {
     std::fprintf(stderr, "swarmforage: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "swarmforage: error: %s\n", e.what());
+    std::fprintf(stderr, "swarmforage: error: %s\n", sf::error_line(e.what()).c_str());
     return 1;
   }
   return status;

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/hash.h"
 #include "experiment/config_limits.h"
+#include "experiment/file_io.h"
 
 namespace sf {
 
@@ -29,6 +31,60 @@ std::string one_line(std::string_view text) {
       out += c;
   }
   return out;
+}
+
+namespace {
+
+/// The longest prefix of `text` of at most `bytes` bytes that does not end inside a UTF-8
+/// sequence.
+std::string_view utf8_prefix(std::string_view text, std::size_t bytes) {
+  if (text.size() <= bytes) return text;
+  std::size_t end = bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
+/// The longest suffix of at most `bytes` bytes that starts at a UTF-8 sequence.
+std::string_view utf8_suffix(std::string_view text, std::size_t bytes) {
+  if (text.size() <= bytes) return text;
+  std::size_t start = text.size() - bytes;
+  while (start < text.size() && (static_cast<unsigned char>(text[start]) & 0xC0) == 0x80) ++start;
+  return text.substr(start);
+}
+
+}  // namespace
+
+std::string quote_input(std::string_view text) {
+  std::string line = one_line(text);
+  if (line.size() <= kMaxQuotedChars) return line;
+  return std::string(utf8_prefix(line, kMaxQuotedChars - 3)) + "...";
+}
+
+std::string error_line(std::string_view text) {
+  std::string line = one_line(text);
+  if (line.size() <= kMaxErrorChars) return line;
+  constexpr std::string_view kCut = " [...] ";
+  const std::size_t tail = kMaxErrorChars / 4;
+  const std::size_t head = kMaxErrorChars - tail - kCut.size();
+  return std::string(utf8_prefix(line, head)) + std::string(kCut) +
+         std::string(utf8_suffix(line, tail));
+}
+
+std::optional<std::string> name_problem(std::string_view name) {
+  for (const char c : name) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f)
+      return fmt::format("expected a name without control characters, got \"{}\"",
+                         quote_input(name));
+  }
+  if (name.size() > kMaxQuotedChars)
+    return fmt::format("expected a name of at most {} bytes, got {} bytes (\"{}\")",
+                       kMaxQuotedChars, name.size(), quote_input(name));
+  return std::nullopt;
+}
+
+std::string default_name(std::string_view path) {
+  return quote_input(std::filesystem::path(std::string(path)).stem().string());
 }
 
 std::string format_real(double value) {
@@ -67,7 +123,7 @@ std::string value_text(const ConfigValue& value) {
         else if constexpr (std::is_same_v<T, double>)
           return format_real(v);
         else
-          return fmt::format("\"{}\"", v);
+          return fmt::format("\"{}\"", quote_input(v));
       },
       value);
 }
@@ -105,6 +161,43 @@ class EntryCollector final : public PrefixedVisitor {
   std::string full(std::string_view key) const { return fmt::format("{}.{}", section, key); }
 };
 
+/// The entry of one key only (config_entries builds every key's, with its documentation).
+class OneEntryCollector final : public PrefixedVisitor {
+ public:
+  explicit OneEntryCollector(std::string_view key) : key_(key) {}
+  std::optional<ConfigEntry> entry;
+  void real(std::string_view key, double& value, RealRange, std::string_view,
+            std::string_view) override {
+    if (matches(key)) set(FieldKind::kReal, format_real(value), value);
+  }
+  void integer(std::string_view key, std::int64_t& value, IntRange, std::string_view) override {
+    if (matches(key)) set(FieldKind::kInteger, std::to_string(value), static_cast<double>(value));
+  }
+  void boolean(std::string_view key, bool& value, std::string_view) override {
+    if (matches(key)) set(FieldKind::kBoolean, value ? "true" : "false", value ? 1.0 : 0.0);
+  }
+  void choice(std::string_view key, int& index, std::span<const std::string_view> names,
+              std::string_view) override {
+    if (matches(key)) set(FieldKind::kChoice, std::string(names[index]), 0.0);
+  }
+
+ private:
+  void set(FieldKind kind, std::string text, double number) {
+    ConfigEntry e;
+    e.key = key_;
+    e.kind = kind;
+    e.text = std::move(text);
+    e.number = number;
+    entry = std::move(e);
+  }
+  bool matches(std::string_view key) const {
+    return key_.size() == section.size() + 1 + key.size() &&
+           key_.compare(0, section.size(), section) == 0 && key_[section.size()] == '.' &&
+           key_.compare(section.size() + 1, std::string::npos, key) == 0;
+  }
+  std::string key_;
+};
+
 class FieldSetter final : public PrefixedVisitor {
  public:
   FieldSetter(std::string_view target_key, const ConfigValue& value, std::string_view origin)
@@ -123,7 +216,7 @@ class FieldSetter final : public PrefixedVisitor {
       fail(describe_range(range, unit));
     const bool below = range.min_exclusive ? !(v > range.min) : !(v >= range.min);
     if (!std::isfinite(v) || below || v > range.max) fail(describe_range(range, unit));
-    field = v;
+    field = v == 0.0 ? 0.0 : v;  // -0.0 is 0.0: one value, one canonical text, one hash
   }
   void integer(std::string_view key, std::int64_t& field, IntRange range,
                std::string_view) override {
@@ -196,17 +289,20 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 std::string unknown_key_message(std::string_view origin, std::string_view key) {
   std::string best;
   size_t best_distance = 4;  // suggest only close matches
-  for (const auto& entry : config_entries(SimConfig{})) {
+  static const std::vector<ConfigEntry> entries = config_entries(SimConfig{});
+  for (const auto& entry : entries) {
+    // A distance below 4 needs lengths within 3 of each other (and a long key costs time).
+    if (key.size() > entry.key.size() + 3 || entry.key.size() > key.size() + 3) continue;
     const size_t d = edit_distance(key, entry.key);
     if (d < best_distance) best_distance = d, best = entry.key;
   }
   std::string hint = best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
-  return fmt::format("{}: unknown key '{}'{}", origin, key, hint);
+  return fmt::format("{}: unknown key '{}'{}", origin, quote_input(key), hint);
 }
 
 std::string node_origin(std::string_view source, const toml::node& node) {
   const auto& where = node.source().begin;
-  return where.line ? fmt::format("{}:{}", source, where.line) : std::string(source);
+  return where.line ? fmt::format("{}:{}", quote_input(source), where.line) : quote_input(source);
 }
 
 ConfigValue value_from_node(const toml::node& node, std::string_view origin, std::string_view key) {
@@ -224,7 +320,7 @@ void apply_table(SimConfig& config, const toml::table& root, std::string_view so
     const auto* section = section_node.as_table();
     if (!section)
       throw ConfigError(fmt::format("{}: '{}' must be a [section] table (keys are section.name)",
-                                    origin, section_key.str()));
+                                    origin, quote_input(section_key.str())));
     for (const auto& [key, node] : *section) {
       const std::string full = fmt::format("{}.{}", section_key.str(), key.str());
       const std::string key_origin = node_origin(source, node);
@@ -241,6 +337,13 @@ std::vector<ConfigEntry> config_entries(const SimConfig& config) {
   EntryCollector collector;
   visit_all(copy, collector);
   return collector.entries;
+}
+
+std::optional<ConfigEntry> config_entry(const SimConfig& config, std::string_view key) {
+  SimConfig copy = config;
+  OneEntryCollector collector(key);
+  visit_all(copy, collector);
+  return collector.entry;
 }
 
 bool is_config_key(std::string_view key) {
@@ -264,19 +367,15 @@ SimConfig parse_config_text(std::string_view toml_text, std::string_view source_
     root = toml::parse(toml_text, source_name);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name, where.line,
-                                  where.column, e.description()));
+    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", quote_input(source_name),
+                                  where.line, where.column, quote_input(e.description())));
   }
   apply_table(config, root, source_name);
   return config;
 }
 
 SimConfig load_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open experiment file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_config_text(text.str(), path);
+  return parse_config_text(read_input_file(path, "experiment file"), path);
 }
 
 ConfigValue parse_cli_value(std::string_view text) {
@@ -295,7 +394,7 @@ ConfigValue parse_cli_value(std::string_view text) {
 }
 
 void apply_override(SimConfig& config, std::string_view assignment) {
-  const std::string origin = fmt::format("--set {}", assignment);
+  const std::string origin = fmt::format("--set {}", quote_input(assignment));
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0)
     throw ConfigError(fmt::format("{}: expected KEY=VALUE, e.g. --set arena.size_m=10", origin));

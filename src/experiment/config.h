@@ -17,11 +17,30 @@ namespace sf {
 /// user input (a TOML error echoing a newline, a --set value) stays one line.
 std::string one_line(std::string_view text);
 
+/// The most characters of user input (a value, a key, a name, a path) an error quotes.
+inline constexpr std::size_t kMaxQuotedChars = 200;
+/// `text` as an error quotes it: one_line, then cut to at most kMaxQuotedChars bytes (the
+/// last three "...", never inside a UTF-8 sequence).
+std::string quote_input(std::string_view text);
+
+/// The longest error line printed: a message that quotes several long inputs keeps its
+/// start and its end (what was expected), the middle is cut.
+inline constexpr std::size_t kMaxErrorChars = 1000;
+/// one_line, then cut to at most kMaxErrorChars bytes.
+std::string error_line(std::string_view text);
+
+/// Why `name` cannot name a sweep or an evolution (it is printed in progress lines and
+/// reports): control characters, or more than kMaxQuotedChars bytes. nullopt if it can.
+std::optional<std::string> name_problem(std::string_view name);
+/// The name of a sweep or evolution file that sets none: the file stem, control characters
+/// spelled out, cut to kMaxQuotedChars.
+std::string default_name(std::string_view path);
+
 /// Bad input. what() is the complete one-line message (file:line, key, expectation);
 /// commands print it and exit with status 2.
 class ConfigError : public std::runtime_error {
  public:
-  explicit ConfigError(const std::string& message) : std::runtime_error(one_line(message)) {}
+  explicit ConfigError(const std::string& message) : std::runtime_error(error_line(message)) {}
 };
 
 /// A value as written by a user (TOML or --set), before it is checked against a field.
@@ -42,6 +61,8 @@ struct ConfigEntry {
 
 /// Every key of the configuration in section order.
 std::vector<ConfigEntry> config_entries(const SimConfig& config);
+/// The entry of one key (key, kind, canonical text, number; no documentation), if it exists.
+std::optional<ConfigEntry> config_entry(const SimConfig& config, std::string_view key);
 /// True if key ("section.name") exists.
 bool is_config_key(std::string_view key);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "controllers/arpc/arpc_settings.h"
@@ -16,12 +17,69 @@ constexpr double kBytesPerRobot = 1024.0;      // measured: ~0.4 KB (CPFA) to ~1
 constexpr double kBytesPerResource = 64.0;     // measured: ~65 B
 constexpr double kBytesPerMemoryPoint = 16.0;  // one Vec2
 constexpr double kBytesPerGpfaCell = 8.0;      // visit count + stamp
+constexpr double kBytesPerMapPoint = 32.0;     // a cluster member or singleton, with its index
+// ARPC's extra work, in robot-tick equivalents: memory scans (a robot checks every point of
+// its memory before recording one) and the nest's map updates (each update touches the
+// points reported so far). Calibrated on runs at rho = 1 tick and alpha ~ 1 mm (16 to 64
+// robots, 1800 to 3600 s), where the bounds below overestimate the points about 8-fold.
+constexpr double kScanStepsPerRobotTick = 2048.0;
+constexpr double kMapStepsPerRobotTick = 128.0;
+
+/// ARPC's recording bounds: points per robot and points at the nest (all robots).
+struct ArpcPoints {
+  double per_robot = 0.0;   ///< at most one per record period and one per alpha of travel
+  double memory = 0.0;      ///< points a robot's memory holds (lambda, or a whole trip)
+  double at_nest = 0.0;     ///< every point recorded ends in the map (members, singletons)
+  double extra_work = 0.0;  ///< robot-tick equivalents on top of robot_ticks
+  double memory_bytes = 0.0;
+  double map_bytes = 0.0;
+};
+
+ArpcPoints arpc_points(const SimConfig& c) {
+  ArpcPoints a;
+  if (c.swarm.algorithm != Algorithm::kArpc || arpc_params_problem(c.arpc)) return a;
+  const ArpcSettings settings = resolve_arpc_settings(c);
+  const double tps = static_cast<double>(c.run.ticks_per_second);
+  const double period_s = static_cast<double>(settings.record_period_ticks) / tps;
+  const double rate = std::min(1.0 / period_s, c.motion.forward_speed_mps / settings.alpha_m);
+  const auto robots = static_cast<double>(c.swarm.robots);
+  a.per_robot = c.run.max_time_s * rate;
+  a.memory = settings.bounded_memory
+                 ? std::min(static_cast<double>(settings.lambda), a.per_robot)
+                 : a.per_robot;  // unbounded: a trip may last the whole run
+  a.at_nest = robots * a.per_robot;
+  const double updates =
+      c.run.max_time_s * tps / static_cast<double>(settings.update_period_ticks);
+  a.extra_work = robots * a.per_robot * a.memory / kScanStepsPerRobotTick +
+                 updates * a.at_nest / 2.0 / kMapStepsPerRobotTick;
+  if (settings.bounded_memory)  // the ring buffers are reserved in full
+    a.memory_bytes = robots * static_cast<double>(settings.lambda) * kBytesPerMemoryPoint;
+  a.map_bytes = a.at_nest * kBytesPerMapPoint;
+  return a;
+}
+
+std::optional<std::string> arpc_work_problem(const SimConfig& c) {
+  const ArpcPoints a = arpc_points(c);
+  if (robot_ticks(c) + a.extra_work <= kMaxRobotTicksPerRun) return std::nullopt;
+  return fmt::format(
+      "keys 'arpc.rho_s' / 'arpc.alpha_m' x 'run.max_time_s' x 'swarm.robots': ARPC may record "
+      "up to {:.3g} points per robot ({:.3g} in all); checking and clustering them costs about "
+      "{:.3g} robot-tick equivalents on top of the run's {:.3g} robot-ticks, more than the "
+      "{:.3g} one run may take; raise arpc.rho_s or arpc.alpha_m, or lower arpc.lambda, "
+      "run.max_time_s or swarm.robots",
+      a.per_robot, a.at_nest, a.extra_work, robot_ticks(c), kMaxRobotTicksPerRun);
+}
 
 std::optional<std::string> memory_problem(const SimConfig& c) {
   const double bytes = estimated_run_memory_bytes(c);
   if (bytes <= kMaxRunMemoryBytes) return std::nullopt;
   std::string culprit = "swarm.robots' x 'resources.count";
-  if (c.swarm.algorithm == Algorithm::kArpc) culprit = "swarm.robots' x 'arpc.lambda";
+  if (c.swarm.algorithm == Algorithm::kArpc) {
+    const ArpcPoints a = arpc_points(c);
+    culprit = a.memory_bytes >= a.map_bytes
+                  ? "swarm.robots' x 'arpc.lambda"
+                  : "swarm.robots' x 'run.max_time_s' / 'arpc.rho_s' or 'arpc.alpha_m";
+  }
   if (c.swarm.algorithm == Algorithm::kGpfa) culprit = "arena.size_m' / 'gpfa.cell_size_m";
   return fmt::format(
       "keys '{}': one run would need about {:.3g} GB of memory, more than the {:.3g} GB limit; "
@@ -36,14 +94,15 @@ double robot_ticks(const SimConfig& c) {
          static_cast<double>(c.run.ticks_per_second);
 }
 
+double estimated_run_work(const SimConfig& c) { return robot_ticks(c) + arpc_points(c).extra_work; }
+
 double estimated_run_memory_bytes(const SimConfig& c) {
   const auto robots = static_cast<double>(c.swarm.robots);
   double bytes =
       robots * kBytesPerRobot + static_cast<double>(c.resources.count) * kBytesPerResource;
-  if (c.swarm.algorithm == Algorithm::kArpc && !arpc_params_problem(c.arpc)) {
-    const ArpcSettings settings = resolve_arpc_settings(c);
-    if (settings.bounded_memory)
-      bytes += robots * static_cast<double>(settings.lambda) * kBytesPerMemoryPoint;
+  if (c.swarm.algorithm == Algorithm::kArpc) {
+    const ArpcPoints a = arpc_points(c);
+    bytes += a.memory_bytes + a.map_bytes;
   }
   if (c.swarm.algorithm == Algorithm::kGpfa) {
     const double cols = std::ceil(c.arena.size_m / c.gpfa.cell_size_m);
@@ -65,6 +124,7 @@ std::optional<std::string> config_problem(const SimConfig& c) {
         robot_ticks(c), kMaxRobotTicksPerRun);
   if (auto problem = arpc_params_problem(c.arpc)) return problem;
   if (auto problem = memory_problem(c)) return problem;
+  if (auto problem = arpc_work_problem(c)) return problem;
   if (auto problem = resource_layout_problem(c.arena, c.resources))
     return fmt::format("key 'resources.count': {}", *problem);
   if (auto problem =

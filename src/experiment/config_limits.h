@@ -20,9 +20,15 @@ inline constexpr double kMaxRobotTicksPerSweep = 1.0e14;
 
 /// Robots x ticks of one run at its time limit.
 double robot_ticks(const SimConfig& config);
+/// The work of one run in robot-tick equivalents: robot_ticks plus, for ARPC, the work that
+/// grows faster than the run (each recorded point checked against a robot's memory, the
+/// nest's map touching every point reported so far), from the most points a robot can
+/// record: one per record period (arpc.rho_s) and one per arpc.alpha_m of travel.
+double estimated_run_work(const SimConfig& config);
 /// The memory of a run's largest tables, estimated before anything is allocated: robots
 /// (~1 KB each), resources (~64 B), ARPC ring-buffer memories (robots x lambda points) and
-/// the GPFA visit grid (8 B per cell).
+/// the points its map can collect (32 B each, bounded as in estimated_run_work), and the
+/// GPFA visit grid (8 B per cell).
 double estimated_run_memory_bytes(const SimConfig& config);
 
 /// std::nullopt when the configuration can run; otherwise "key 'x.y': reason".

@@ -14,9 +14,12 @@
 #include "experiment/bad_input.h"
 #include "experiment/evolve_eval.h"
 #include "experiment/evolve_store.h"
+#include "experiment/file_io.h"
 #include "experiment/mpi_farm.h"
 #include "experiment/run_command.h"
 #include "experiment/stop_signals.h"
+#include "experiment/store.h"
+#include "experiment/store_claims.h"
 #include "experiment/store_sqlite.h"
 
 namespace sf {
@@ -37,41 +40,25 @@ struct PreparedEvolution {
   std::optional<GenerationRecord> last;  ///< the checkpoint to continue from
 };
 
+/// The --db and --best-out files, before the store is opened: writable, an existing store
+/// is SQLite, and neither is the evolve file, the other, or one of the store's side files.
 void check_targets(const EvolveOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (options.db.empty()) throw ConfigError("evolve: --db FILE is required");
-  if (fs::is_directory(options.db, error))
-    throw ConfigError(fmt::format("{}: is a directory; --db needs a store file", options.db));
-  if (fs::exists(options.db, error) && fs::file_size(options.db, error) > 0) {
-    std::FILE* file = std::fopen(options.db.c_str(), "rb");
-    char header[16] = {};
-    const bool sqlite = file && std::fread(header, 1, 16, file) == 16 &&
-                        std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16);
-    if (file) std::fclose(file);
-    if (!sqlite)
-      throw ConfigError(
-          fmt::format("{}: not an SQLite database; refusing to write into it (choose another --db)",
-                      options.db));
+  check_store_target(options.db);
+  std::vector<NamedPath> outputs;
+  if (!options.best_out.empty()) {
+    check_output_file("--best-out", options.best_out);
+    outputs.push_back({"--best-out", options.best_out});
   }
-  if (options.best_out.empty()) return;
-  const fs::path parent = fs::path(options.best_out).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent, error))
-    throw ConfigError(
-        fmt::format("--best-out {}: no directory {}", options.best_out, parent.string()));
-}
-
-StoredEvolution select_evolution(EvolveStore& store, const EvolveSpec& spec, bool force_new) {
-  const std::string hash = evolve_hash(spec);
-  const auto stored = store.evolutions();
-  for (const auto& evolution : stored)
-    if (evolution.evolve_hash == hash) return evolution;
-  if (!stored.empty() && !force_new)
-    throw ConfigError(
-        fmt::format("{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
-                    "--force-new-evolution to add it to this store, or another --db file",
-                    store.path(), stored.back().name, stored.back().evolve_hash, spec.name, hash));
-  return store.add_evolution(spec);
+  check_distinct_paths({{"the evolve file", options.file}}, {{"the --db store", options.db}},
+                       outputs);
+  check_distinct_paths({{"the evolve file", options.file}}, {}, {{"--db", options.db}});
+  std::error_code error;
+  if (std::filesystem::is_regular_file(options.db, error) &&
+      std::filesystem::file_size(options.db, error) > 0 && !error &&
+      !has_sqlite_header(options.db))
+    throw ConfigError(fmt::format(
+        "{}: not an SQLite database; refusing to write into it (choose another --db)",
+        quote_input(options.db)));
 }
 
 PreparedEvolution prepare(const EvolveOptions& options) {
@@ -83,8 +70,8 @@ PreparedEvolution prepare(const EvolveOptions& options) {
   p.spec = load_evolve_file(options.file, p.overrides);
   check_targets(options);
   p.store = std::make_unique<EvolveStore>(options.db);
-  p.evolution = select_evolution(*p.store, p.spec, options.force_new_evolution);
-  p.last = p.store->last_generation(p.evolution.evolution_id);
+  p.evolution = p.store->join_or_add_evolution(p.spec, options.force_new_evolution);
+  p.last = p.store->last_generation(p.evolution.evolution_id, p.spec);
   return p;
 }
 
@@ -102,6 +89,7 @@ std::optional<std::vector<std::vector<TrialResult>>> evaluate(
                                                 std::vector<TrialResult>(seeds.size()));
   RoundCallbacks callbacks;
   callbacks.stop = &StopSignals::requested();
+  callbacks.on_idle = [&] { p.store->heartbeat_claim(); };
   callbacks.on_output = [&](TaskOutput&& output) {
     const std::int64_t genome = output.task / trials, trial = output.task % trials;
     if (!output.error.empty())
@@ -151,7 +139,12 @@ bool run_generation(TaskRunner& runner, PreparedEvolution& p, std::int64_t gener
   record.stats = generation_stats(spec, generation, record.genomes, record.fitness);
   record.stats.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  p.store->write_generation(p.evolution.evolution_id, record);
+  if (!p.store->write_generation(p.evolution.evolution_id, record)) {
+    // Another process stored this generation meanwhile (it held the claim when ours lapsed):
+    // the same generation, since an evolution is deterministic; continue from the store.
+    p.last = p.store->last_generation(p.evolution.evolution_id, p.spec);
+    return true;
+  }
   if (!quiet)
     fmt::print(stderr,
                "{}: generation {}/{}: best {:.4g}, mean {:.4g}, sd {:.3g}, diversity {:.3f} "
@@ -177,7 +170,7 @@ int report_best(const PreparedEvolution& p, const EvolveOptions& options) {
   std::fflush(stdout);
   if (options.best_out.empty()) return 0;
   try {
-    write_file_atomically(options.best_out, toml);
+    write_output_file(options.best_out, toml);
   } catch (const ConfigError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 1;
@@ -185,8 +178,45 @@ int report_best(const PreparedEvolution& p, const EvolveOptions& options) {
   return 0;
 }
 
+/// Drops this process's claim however the command ends.
+struct ClaimRelease {
+  EvolveStore& store;
+  ~ClaimRelease() {
+    try {
+      store.release_claims();
+    } catch (const StoreError&) {  // the store failed; a gone process's claim lapses
+    }
+  }
+};
+
+/// Waits while another live process runs this evolution in the same store (it is one
+/// sequence of generations: two processes would compute the same ones). False if stopped.
+bool claim_or_wait(PreparedEvolution& p, bool quiet) {
+  std::string owner;
+  bool announced = false;
+  while (!p.store->claim_evolution(p.evolution.evolution_id, owner)) {
+    if (!announced && !quiet)
+      fmt::print(stderr,
+                 "{}: waiting: another swarmforage process ({}) is running this evolution in {}\n",
+                 p.spec.name, describe_claim_owner(owner), quote_input(p.store->path()));
+    announced = true;
+    for (int i = 0; i < 10; ++i) {
+      if (StopSignals::requested()) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  if (announced) p.last = p.store->last_generation(p.evolution.evolution_id, p.spec);
+  return true;
+}
+
 int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& options) {
   const EvolveSpec& spec = p.spec;
+  StopSignals signals;
+  ClaimRelease release{*p.store};
+  if (!claim_or_wait(p, options.quiet)) {
+    fmt::print(stderr, "{}: interrupted while waiting; nothing was computed\n", spec.name);
+    return 128 + (StopSignals::signal_number() != 0 ? StopSignals::signal_number() : SIGINT);
+  }
   const std::int64_t first = p.last ? p.last->stats.generation + 1 : 0;
   if (first >= spec.generations && !options.quiet)
     fmt::print(stderr, "{}: generations 0..{} already done in {}; nothing to run\n", spec.name,
@@ -196,8 +226,8 @@ int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& optio
                "{}: {} genes, population {}, {} trials per genome, fitness = {}; generations "
                "{}..{} of {} on {} -> {}\n",
                spec.name, spec.genes.size(), spec.population, spec.trials, fitness_label(spec),
-               first, spec.generations - 1, spec.generations, runner.describe(), p.store->path());
-  StopSignals signals;
+               first, spec.generations - 1, spec.generations, runner.describe(),
+               quote_input(p.store->path()));
   for (std::int64_t generation = first; generation < spec.generations; ++generation) {
     if (StopSignals::requested() || !run_generation(runner, p, generation, options.quiet)) {
       fmt::print(stderr,

@@ -14,14 +14,14 @@ void check_largest_trial(const EvolveSpec& spec) {
     throw ConfigError(fmt::format(
         "{}: genes {} together: {:.3g} robot-ticks in one trial, more than the {:.3g} one run "
         "may take; narrow their bounds",
-        spec.file_path, ticks.genes, robot_ticks(ticks.config), kMaxRobotTicksPerRun));
+        quote_input(spec.file_path), ticks.genes, robot_ticks(ticks.config), kMaxRobotTicksPerRun));
   const LargestGenome memory = largest_genome(spec, estimated_run_memory_bytes);
   const double bytes = estimated_run_memory_bytes(memory.config);
   if (bytes > kMaxRunMemoryBytes)
     throw ConfigError(fmt::format(
         "{}: genes {} together: one trial would need about {:.3g} GB of memory, more than the "
         "{:.3g} GB limit; narrow their bounds",
-        spec.file_path, memory.genes, bytes / 1e9, kMaxRunMemoryBytes / 1e9));
+        quote_input(spec.file_path), memory.genes, bytes / 1e9, kMaxRunMemoryBytes / 1e9));
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ void check_evolve_limits(const EvolveSpec& spec) {
       "{}: the evolution's {} runs ({} generations x {} genomes x {} trials) need {:.3g} "
       "robot-ticks (robots x ticks at run.max_time_s{}), more than the {:.3g} limit; lower the "
       "generations, the population, the trials or the run size",
-      spec.file_path, spec.generations * spec.population * spec.trials, spec.generations,
+      quote_input(spec.file_path), spec.generations * spec.population * spec.trials, spec.generations,
       spec.population, spec.trials, total, genes.empty() ? "" : ", genes " + genes,
       kMaxRobotTicksPerSweep));
 }

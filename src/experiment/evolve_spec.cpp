@@ -13,6 +13,7 @@
 
 #include "core/hash.h"
 #include "experiment/evolve_limits.h"
+#include "experiment/file_io.h"
 
 namespace sf {
 
@@ -24,7 +25,7 @@ constexpr std::int64_t kMaxTrials = 100'000;
 
 std::string origin_of(std::string_view file, const toml::node& node) {
   const auto& where = node.source().begin;
-  return where.line ? fmt::format("{}:{}", file, where.line) : std::string(file);
+  return where.line ? fmt::format("{}:{}", quote_input(file), where.line) : quote_input(file);
 }
 
 [[noreturn]] void fail(std::string_view origin, std::string_view key, std::string_view expected) {
@@ -118,7 +119,7 @@ void apply_gene_key(Gene& gene, std::string_view name, const toml::node& value,
   } else {
     throw ConfigError(
         fmt::format("{}: unknown key '{}' (a gene has key, min, max, sigma, init, init_rate) in {}",
-                    origin, key, file));
+                    origin, quote_input(key), quote_input(file)));
   }
 }
 
@@ -188,6 +189,8 @@ void apply_evolve_key(EvolveSpec& spec, std::string_view name, const toml::node&
   if (name == "name") {
     const auto* text = value.as_string();
     if (!text || text->get().empty()) fail(origin, key, "a non-empty string");
+    if (auto problem = name_problem(text->get()))
+      throw ConfigError(fmt::format("{}: key '{}': {}", origin, key, *problem));
     spec.name = text->get();
   } else if (name == "seed") {
     spec.seed = integer_in(value, origin, key, 0, INT64_MAX);
@@ -217,7 +220,7 @@ void apply_evolve_key(EvolveSpec& spec, std::string_view name, const toml::node&
     throw ConfigError(fmt::format(
         "{}: unknown key '{}' (expected name, seed, population, generations, trials, elites, "
         "selection, tournament_size, crossover_rate, mutation_rate, bounds, fitness, genes)",
-        origin, key));
+        origin, quote_input(key)));
   }
 }
 
@@ -226,8 +229,8 @@ toml::table parse_toml(std::string_view text, std::string_view file) {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", file, where.line, where.column,
-                                  e.description()));
+    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", quote_input(file), where.line,
+                                  where.column, quote_input(e.description())));
   }
 }
 
@@ -258,14 +261,14 @@ void apply_overrides(EvolveSpec& spec, const EvolveOverrides& o) {
 void check_spec(const EvolveSpec& spec) {
   if (spec.genes.empty())
     throw ConfigError(
-        fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)", spec.file_path));
+        fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)", quote_input(spec.file_path)));
   if (spec.elites >= spec.population)
     throw ConfigError(fmt::format("{}: evolve.elites = {} must be below the population ({})",
-                                  spec.file_path, spec.elites, spec.population));
+                                  quote_input(spec.file_path), spec.elites, spec.population));
   if (spec.tournament_size > spec.population)
     throw ConfigError(fmt::format("{}: evolve.tournament_size = {} exceeds the population ({})",
-                                  spec.file_path, spec.tournament_size, spec.population));
-  validate_config(spec.base, spec.file_path);
+                                  quote_input(spec.file_path), spec.tournament_size, spec.population));
+  validate_config(spec.base, quote_input(spec.file_path));
   for (const auto& gene : spec.genes)
     for (const double value : {gene.min, gene.max}) {
       SimConfig config = spec.base;
@@ -293,12 +296,12 @@ EvolveSpec parse_evolve_text(std::string_view text, std::string_view file_path,
   EvolveSpec spec;
   spec.file_path = std::string(file_path);
   spec.file_text = std::string(text);
-  spec.name = std::filesystem::path(spec.file_path).stem().string();
+  spec.name = default_name(spec.file_path);
   const toml::table root = parse_toml(text, file_path);
   const toml::node* evolve = root.get("evolve");
   if (!evolve || !evolve->is_table())
     throw ConfigError(fmt::format(
-        "{}: no [evolve] table (an evolve file needs [evolve] and [[evolve.genes]])", file_path));
+        "{}: no [evolve] table (an evolve file needs [evolve] and [[evolve.genes]])", quote_input(file_path)));
   for (const auto& [name, value] : *evolve->as_table())
     apply_evolve_key(spec, name.str(), value, file_path);
   for (const auto& [section, node] : root)
@@ -309,11 +312,7 @@ EvolveSpec parse_evolve_text(std::string_view text, std::string_view file_path,
 }
 
 EvolveSpec load_evolve_file(const std::string& path, const EvolveOverrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open evolve file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_evolve_text(text.str(), path, overrides);
+  return parse_evolve_text(read_input_file(path, "evolve file"), path, overrides);
 }
 
 std::string evolve_settings_json(const EvolveSpec& s) {

@@ -3,11 +3,16 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <type_traits>
 
 #include "core/hash.h"
 #include "experiment/result_json.h"
+#include "experiment/store.h"
+#include "experiment/store_claims.h"
 #include "experiment/store_sqlite.h"
 
 namespace sf {
@@ -34,6 +39,8 @@ CREATE TABLE IF NOT EXISTS trials (
   trial INTEGER NOT NULL, seed INTEGER NOT NULL, collected INTEGER NOT NULL,
   picked_up INTEGER NOT NULL, completion_s REAL, sim_time_s REAL NOT NULL,
   PRIMARY KEY (evolution_id, generation, idx, trial));
+CREATE TABLE IF NOT EXISTS evolution_claims (
+  evolution_id INTEGER PRIMARY KEY, owner TEXT NOT NULL, heartbeat_s REAL NOT NULL);
 )";
 
 std::string json_reals(const std::vector<double>& values) {
@@ -49,38 +56,69 @@ std::string json_ints(const std::vector<std::int64_t>& values) {
   return text + "]";
 }
 
-/// Parses json_reals/json_ints output (our own files only).
+/// Parses a JSON list of numbers as json_reals/json_ints write it ("[1, 2.5]"), strictly:
+/// the store is read back as untrusted input. nullopt on anything else.
 template <class T>
-std::vector<T> parse_list(const std::string& text, const std::string& path) {
+std::optional<std::vector<T>> parse_list(const std::string& text) {
   std::vector<T> values;
+  if (text.size() < 2 || text.front() != '[' || text.back() != ']') return std::nullopt;
   const char* p = text.data() + 1;
   const char* end = text.data() + text.size() - 1;
-  while (text.size() > 2 && p < end) {
-    while (p < end && (*p == ' ' || *p == ',')) ++p;
+  auto skip_blanks = [&] {
+    while (p < end && *p == ' ') ++p;
+  };
+  skip_blanks();
+  if (p == end) return values;
+  for (;;) {
     T value{};
-    auto [next, ec] = std::from_chars(p, end, value);
-    if (ec != std::errc()) throw StoreError(fmt::format("{}: bad list '{}' in store", path, text));
+    const auto [next, ec] = std::from_chars(p, end, value);
+    if (ec != std::errc() || next == p) return std::nullopt;
+    if constexpr (std::is_floating_point_v<T>)
+      if (!std::isfinite(value)) return std::nullopt;
     values.push_back(value);
     p = next;
+    skip_blanks();
+    if (p == end) return values;
+    if (*p != ',') return std::nullopt;
+    ++p;
+    skip_blanks();
   }
-  return values;
 }
 
 void check_store(SqliteDb& db) {
-  SqliteStatement tables(db, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'");
-  tables.step();
-  const bool empty = tables.column_int64(0) == 0;
-  SqliteStatement meta(db, "SELECT COUNT(*) FROM sqlite_master WHERE name = 'meta'");
-  meta.step();
-  if (!empty && meta.column_int64(0) == 0)
+  std::vector<std::string> tables;
+  {
+    SqliteStatement query(db, "SELECT name FROM sqlite_master WHERE type = 'table'");
+    try {
+      while (query.step()) tables.push_back(query.column_text(0));
+    } catch (const StoreError&) {
+      throw StoreError(
+          fmt::format("{}: not an SQLite database (or unreadable)", quote_input(db.path())));
+    }
+  }
+  if (tables.empty()) return;
+  auto has = [&](std::string_view name) {
+    return std::find(tables.begin(), tables.end(), name) != tables.end();
+  };
+  if (has("sweeps") || has("runs"))
+    throw StoreError(fmt::format(
+        "{}: a sweep result store (written by swarmforage sweep), not an evolve checkpoint store; "
+        "use another --db file",
+        quote_input(db.path())));
+  if (!has("meta"))
     throw StoreError(fmt::format(
         "{}: an SQLite database but not a swarmforage store (no meta table); use a new --db file",
-        db.path()));
-  if (empty) return;
+        quote_input(db.path())));
   SqliteStatement version(db, "SELECT value FROM meta WHERE key = 'evolve_schema_version'");
-  if (version.step() && version.column_text(0) != std::to_string(kEvolveSchemaVersion))
+  if (!version.step())
+    throw StoreError(fmt::format(
+        "{}: an SQLite database with a meta table but not an evolve checkpoint store (no "
+        "evolve_schema_version); use a new --db file",
+        quote_input(db.path())));
+  if (version.column_text(0) != std::to_string(kEvolveSchemaVersion))
     throw StoreError(fmt::format("{}: evolve schema version {}, this swarmforage writes version {}",
-                                 db.path(), version.column_text(0), kEvolveSchemaVersion));
+                                 quote_input(db.path()), quote_input(version.column_text(0)),
+                                 kEvolveSchemaVersion));
 }
 
 std::string genes_json(const EvolveSpec& spec) {
@@ -101,13 +139,9 @@ std::string genes_json(const EvolveSpec& spec) {
 
 struct EvolveStore::Impl {
   explicit Impl(const std::string& path) : db(path, SqliteDb::Mode::kReadWriteCreate) {
-    try {
-      db.exec("PRAGMA journal_mode = WAL");
-    } catch (const StoreError&) {
-      throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)", path));
-    }
+    check_store(db);  // before WAL: never convert someone else's database
+    set_wal_mode(db);
     db.exec("PRAGMA synchronous = NORMAL");
-    check_store(db);
     SqliteTransaction transaction(db);
     db.exec(std::string(kSchema));
     db.exec(fmt::format("INSERT OR IGNORE INTO meta VALUES ('evolve_schema_version', '{}')",
@@ -115,12 +149,21 @@ struct EvolveStore::Impl {
     transaction.commit();
   }
   SqliteDb db;
+  double last_heartbeat_s = claim_clock_s();
 
   void insert_genomes(std::int64_t id, const GenerationRecord& record);
   void insert_trials(std::int64_t id, const GenerationRecord& record);
 };
 
-EvolveStore::EvolveStore(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
+EvolveStore::EvolveStore(const std::string& path) {
+  const NewStoreFiles new_files(path);
+  try {
+    impl_ = std::make_unique<Impl>(path);
+  } catch (const StoreError&) {
+    new_files.remove_created();  // a refused --db leaves the directory as it was
+    throw;
+  }
+}
 EvolveStore::~EvolveStore() = default;
 
 const std::string& EvolveStore::path() const { return impl_->db.path(); }
@@ -150,29 +193,150 @@ StoredEvolution EvolveStore::add_evolution(const EvolveSpec& spec) {
   return {sqlite3_last_insert_rowid(impl_->db.handle()), spec.name, texts[3]};
 }
 
-std::optional<GenerationRecord> EvolveStore::last_generation(std::int64_t evolution_id) {
-  SqliteStatement query(impl_->db,
-                        "SELECT generation, best_fitness, mean_fitness, stdev_fitness, diversity, "
-                        "best_index, rng_state, trial_seeds, wall_s FROM generations WHERE "
-                        "evolution_id = ? ORDER BY generation DESC LIMIT 1");
+StoredEvolution EvolveStore::join_or_add_evolution(const EvolveSpec& spec, bool force_new) {
+  SqliteTransaction transaction(impl_->db);  // BEGIN IMMEDIATE: one writer looks and adds
+  const std::string hash = evolve_hash(spec);
+  const auto stored = evolutions();
+  for (const auto& evolution : stored)
+    if (evolution.evolve_hash == hash) return evolution;
+  if (!stored.empty() && !force_new)
+    throw ConfigError(fmt::format(
+        "{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
+        "--force-new-evolution to add it to this store, or another --db file",
+        quote_input(path()), quote_input(stored.back().name), quote_input(stored.back().evolve_hash),
+        quote_input(spec.name), hash));
+  const StoredEvolution added = add_evolution(spec);
+  transaction.commit();
+  return added;
+}
+
+std::optional<GenerationRecord> EvolveStore::last_generation(std::int64_t evolution_id,
+                                                             const EvolveSpec& spec) {
+  SqliteDb& db = impl_->db;
+  std::int64_t generation = -1;
+  auto damaged = [&](const std::string& what) {
+    const std::string where =
+        generation >= 0 ? fmt::format(" generation {}", generation) : std::string();
+    return StoreError(fmt::format(
+        "{}: damaged checkpoint: evolution '{}'{}: {}; repair the store or use another --db",
+        quote_input(path()), quote_input(spec.name), where, what));
+  };
+  SqliteStatement span(db,
+                       "SELECT COUNT(*), MIN(generation), MAX(generation), "
+                       "SUM(typeof(generation) != 'integer') FROM generations WHERE "
+                       "evolution_id = ?");
+  span.bind(1, evolution_id);
+  span.step();
+  const std::int64_t count = span.column_int64(0);
+  if (count == 0) return std::nullopt;
+  if (span.column_int64(3) != 0) throw damaged("a generation number is not an integer");
+  if (span.column_int64(1) != 0 || span.column_int64(2) != count - 1)
+    throw damaged(fmt::format("{} generations are stored, numbered {} to {} (expected 0 to {})",
+                              count, span.column_int64(1), span.column_int64(2), count - 1));
+  generation = count - 1;
+  SqliteStatement query(db,
+                        "SELECT best_fitness, mean_fitness, stdev_fitness, diversity, "
+                        "typeof(best_index), best_index, rng_state, trial_seeds, wall_s FROM "
+                        "generations WHERE evolution_id = ? AND generation = ?");
   query.bind(1, evolution_id);
-  if (!query.step()) return std::nullopt;
+  query.bind(2, generation);
+  if (!query.step()) throw damaged("the generation row is missing");
   GenerationRecord record;
-  record.stats = {query.column_int64(0),  query.column_double(1), query.column_double(2),
-                  query.column_double(3), query.column_double(4), query.column_int64(5),
+  record.stats = {generation,
+                  query.column_double(0),
+                  query.column_double(1),
+                  query.column_double(2),
+                  query.column_double(3),
+                  query.column_int64(5),
                   query.column_double(8)};
-  record.rng_state = std::stoull(query.column_text(6), nullptr, 16);
-  record.seeds = parse_list<std::int64_t>(query.column_text(7), path());
-  SqliteStatement genomes(impl_->db,
-                          "SELECT fitness, genes FROM genomes WHERE evolution_id = ? AND "
-                          "generation = ? ORDER BY idx");
+  if (query.column_text(4) != "integer" || record.stats.best_index < 0 ||
+      record.stats.best_index >= spec.population)
+    throw damaged(fmt::format("best_index '{}' is not a genome of a population of {}",
+                              quote_input(query.column_text(5)), spec.population));
+  const std::string rng = query.column_text(6);
+  std::uint64_t state = 0;
+  const auto [rng_end, rng_error] = std::from_chars(rng.data(), rng.data() + rng.size(), state, 16);
+  if (rng.size() != 16 || rng_error != std::errc() || rng_end != rng.data() + rng.size())
+    throw damaged(fmt::format("rng_state '{}' is not 16 hex digits", quote_input(rng)));
+  record.rng_state = state;
+  const auto seeds = parse_list<std::int64_t>(query.column_text(7));
+  if (!seeds || *seeds != trial_seeds(spec, generation))
+    throw damaged(fmt::format("trial_seeds '{}' are not the {} seeds this evolution derives",
+                              quote_input(query.column_text(7)), spec.trials));
+  record.seeds = *seeds;
+  SqliteStatement genomes(db,
+                          "SELECT idx, typeof(fitness), fitness, genes FROM genomes WHERE "
+                          "evolution_id = ? AND generation = ? ORDER BY idx");
   genomes.bind(1, evolution_id);
-  genomes.bind(2, record.stats.generation);
+  genomes.bind(2, generation);
   while (genomes.step()) {
-    record.fitness.push_back(genomes.column_double(0));
-    record.genomes.push_back(parse_list<double>(genomes.column_text(1), path()));
+    const auto index = static_cast<std::int64_t>(record.genomes.size());
+    if (index >= spec.population)
+      throw damaged(fmt::format("more than the population of {} genomes", spec.population));
+    if (genomes.column_int64(0) != index)
+      throw damaged(fmt::format("genome {} is missing (the next stored is {})", index,
+                                genomes.column_int64(0)));
+    const double fitness = genomes.column_double(2);
+    const std::string type = genomes.column_text(1);
+    if ((type != "real" && type != "integer") || !std::isfinite(fitness))
+      throw damaged(fmt::format("genome {} has fitness '{}', not a finite number", index,
+                                quote_input(genomes.column_text(2))));
+    const auto genes = parse_list<double>(genomes.column_text(3));
+    if (!genes || genes->size() != spec.genes.size())
+      throw damaged(fmt::format("genome {} is '{}', not a list of {} numbers", index,
+                                quote_input(genomes.column_text(3)), spec.genes.size()));
+    for (std::size_t g = 0; g < genes->size(); ++g) {
+      const Gene& gene = spec.genes[g];
+      const double value = (*genes)[g];
+      if (value < gene.min || value > gene.max || (gene.integer && value != std::round(value)))
+        throw damaged(fmt::format("genome {}: gene '{}' = {} is outside [{}, {}]{}", index,
+                                  gene.key, format_real(value), format_real(gene.min),
+                                  format_real(gene.max), gene.integer ? " or not whole" : ""));
+    }
+    record.fitness.push_back(fitness);
+    record.genomes.push_back(*genes);
   }
+  if (static_cast<std::int64_t>(record.genomes.size()) != spec.population)
+    throw damaged(fmt::format("{} genomes are stored, the population is {}",
+                              record.genomes.size(), spec.population));
   return record;
+}
+
+bool EvolveStore::claim_evolution(std::int64_t evolution_id, std::string& owner) {
+  SqliteDb& db = impl_->db;
+  SqliteTransaction transaction(db);
+  SqliteStatement query(db, "SELECT owner, heartbeat_s FROM evolution_claims WHERE evolution_id = ?");
+  query.bind(1, evolution_id);
+  const double now = claim_clock_s();
+  if (query.step()) {
+    owner = query.column_text(0);
+    if (owner != claim_owner() && claim_owner_alive(owner, query.column_double(1), now))
+      return false;
+  }
+  SqliteStatement insert(db, "INSERT OR REPLACE INTO evolution_claims VALUES (?, ?, ?)");
+  insert.bind(1, evolution_id);
+  insert.bind(2, std::string_view(claim_owner()));
+  insert.bind(3, now);
+  insert.run();
+  transaction.commit();
+  impl_->last_heartbeat_s = now;
+  return true;
+}
+
+void EvolveStore::heartbeat_claim() {
+  const double now = claim_clock_s();
+  if (now - impl_->last_heartbeat_s < kClaimHeartbeat_s) return;
+  impl_->last_heartbeat_s = now;
+  SqliteStatement update(impl_->db, "UPDATE evolution_claims SET heartbeat_s = ? WHERE owner = ?");
+  update.bind(1, now);
+  update.bind(2, std::string_view(claim_owner()));
+  update.run();
+}
+
+void EvolveStore::release_claims() {
+  SqliteStatement drop(impl_->db, "DELETE FROM evolution_claims WHERE owner = ?");
+  drop.bind(1, std::string_view(claim_owner()));
+  drop.run();
 }
 
 std::vector<GenerationStats> EvolveStore::history(std::int64_t evolution_id) {
@@ -219,8 +383,13 @@ void EvolveStore::Impl::insert_trials(std::int64_t id, const GenerationRecord& r
     }
 }
 
-void EvolveStore::write_generation(std::int64_t evolution_id, const GenerationRecord& record) {
+bool EvolveStore::write_generation(std::int64_t evolution_id, const GenerationRecord& record) {
   SqliteTransaction transaction(impl_->db);
+  SqliteStatement exists(impl_->db,
+                         "SELECT 1 FROM generations WHERE evolution_id = ? AND generation = ?");
+  exists.bind(1, evolution_id);
+  exists.bind(2, record.stats.generation);
+  if (exists.step()) return false;
   SqliteStatement insert(impl_->db,
                          "INSERT INTO generations VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const GenerationStats& s = record.stats;
@@ -238,6 +407,7 @@ void EvolveStore::write_generation(std::int64_t evolution_id, const GenerationRe
   impl_->insert_genomes(evolution_id, record);
   impl_->insert_trials(evolution_id, record);
   transaction.commit();
+  return true;
 }
 
 GenerationStats generation_stats(const EvolveSpec& spec, std::int64_t generation,

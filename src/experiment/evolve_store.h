@@ -55,12 +55,29 @@ class EvolveStore {
   const std::string& path() const;
   std::vector<StoredEvolution> evolutions();
   StoredEvolution add_evolution(const EvolveSpec& spec);
-  /// The last finished generation (genomes, fitness, seeds, RNG state), if any.
-  std::optional<GenerationRecord> last_generation(std::int64_t evolution_id);
+  /// The stored evolution with the spec's hash, else a new one (in an empty store, or with
+  /// `force_new`), looked up and added in one write transaction (two processes starting at
+  /// once get one evolution). Throws ConfigError if the store holds another evolution.
+  StoredEvolution join_or_add_evolution(const EvolveSpec& spec, bool force_new);
+  /// The last finished generation (genomes, fitness, seeds, RNG state), if any, checked
+  /// against `spec` as untrusted input: generations 0..last without a gap, population x genes
+  /// values inside the genes' bounds, finite fitness, best index, RNG state (16 hex digits)
+  /// and trial seeds. Throws StoreError "PATH: damaged checkpoint: ..." otherwise.
+  std::optional<GenerationRecord> last_generation(std::int64_t evolution_id,
+                                                  const EvolveSpec& spec);
   /// Every finished generation's statistics, in order.
   std::vector<GenerationStats> history(std::int64_t evolution_id);
-  /// Writes one generation in one transaction.
-  void write_generation(std::int64_t evolution_id, const GenerationRecord& record);
+  /// Writes one generation in one transaction; false (nothing written) if that generation is
+  /// already stored (by another process).
+  bool write_generation(std::int64_t evolution_id, const GenerationRecord& record);
+
+  /// Claims the evolution for this process (store_claims.h); false if another live process
+  /// holds it (its owner in `owner`).
+  bool claim_evolution(std::int64_t evolution_id, std::string& owner);
+  /// Refreshes the claim's heartbeat (at most every kClaimHeartbeat_s).
+  void heartbeat_claim();
+  /// Drops this process's claims.
+  void release_claims();
 
  private:
   struct Impl;

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "experiment/config.h"
+#include "experiment/file_io.h"
 #include "experiment/store.h"
 
 namespace sf {
@@ -36,20 +38,30 @@ void check_tables(SqliteDb& db) {
   try {
     while (query.step()) names.push_back(query.column_text(0));
   } catch (const StoreError&) {
-    throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)", db.path()));
+    throw StoreError(
+        fmt::format("{}: not an SQLite database (or unreadable)", quote_input(db.path())));
   }
+  if (std::find(names.begin(), names.end(), "evolutions") != names.end())
+    throw StoreError(fmt::format(
+        "{}: an evolve checkpoint store (written by swarmforage evolve), not a sweep result "
+        "store; export reads result stores",
+        quote_input(db.path())));
   for (const auto& table : kStoreTables)
     if (std::find(names.begin(), names.end(), table.name) == names.end())
-      throw StoreError(
-          fmt::format("{}: not a swarmforage result store (no {} table)", db.path(), table.name));
+      throw StoreError(fmt::format("{}: not a swarmforage result store (no {} table)",
+                                   quote_input(db.path()), table.name));
 }
 
 SqliteDb open_store_read_only(const std::string& db_path) {
   std::error_code error;
-  if (!fs::is_regular_file(db_path, error))
-    throw StoreError(fmt::format("{}: no such store file", db_path));
+  const auto status = fs::status(db_path, error);
+  if (status.type() == fs::file_type::not_found)
+    throw StoreError(fmt::format("{}: no such store file", quote_input(db_path)));
+  if (!fs::is_regular_file(status))
+    throw StoreError(fmt::format("{}: not a regular file; a store is an SQLite file",
+                                 quote_input(db_path)));
   if (!has_sqlite_header(db_path))
-    throw StoreError(fmt::format("{}: not an SQLite database", db_path));
+    throw StoreError(fmt::format("{}: not an SQLite database", quote_input(db_path)));
   return SqliteDb(db_path, SqliteDb::Mode::kQueryOnly);
 }
 
@@ -63,9 +75,22 @@ void prepare_directory(const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
   if (!fs::is_directory(dir))
-    throw StoreError(fmt::format("{}: cannot create the CSV directory{}", dir,
+    throw StoreError(fmt::format("{}: cannot create the CSV directory{}", quote_input(dir),
                                  error ? ": " + error.message() : ""));
 }
+
+/// One read transaction: every table comes from the same snapshot of the store, even while
+/// a sweep is writing to it (WAL readers see the last commit before their first read).
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(SqliteDb& db) : db_(db) { db_.exec("BEGIN"); }
+  ~ReadSnapshot() { sqlite3_exec(db_.handle(), "ROLLBACK", nullptr, nullptr, nullptr); }
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  SqliteDb& db_;
+};
 
 }  // namespace
 
@@ -100,27 +125,29 @@ void check_store_file(const std::string& db_path) {
   check_tables(db);
 }
 
+std::vector<std::string> export_file_names(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& table : kStoreTables)
+    names.push_back((fs::path(dir) / fmt::format("{}.csv", table.name)).string());
+  return names;
+}
+
 std::int64_t export_store_csv(const std::string& db_path, const std::string& dir) {
   SqliteDb db = open_store_read_only(db_path);
+  ReadSnapshot snapshot(db);
   check_tables(db);
   prepare_directory(dir);
-  std::vector<std::pair<fs::path, fs::path>> files;  // temporary -> final
-  for (const auto& table : kStoreTables)
-    files.emplace_back(fs::path(dir) / fmt::format(".{}.csv.partial", table.name),
-                       fs::path(dir) / fmt::format("{}.csv", table.name));
-  try {
-    for (std::size_t t = 0; t < files.size(); ++t) {
-      std::ofstream out(files[t].first, std::ios::binary | std::ios::trunc);
-      write_table_csv(db, kStoreTables[t].name, out);
-      out.close();
-      if (!out) throw StoreError(fmt::format("{}: cannot write", files[t].first.string()));
-    }
-  } catch (...) {
-    std::error_code ignored;
-    for (const auto& file : files) fs::remove(file.first, ignored);
-    throw;
+  // Each file under a temporary name beside it (written through a symbolic link), renamed
+  // into place once every table is written; an error removes the temporary files.
+  const std::vector<std::string> names = export_file_names(dir);
+  std::vector<std::unique_ptr<OutputFile>> files;
+  for (std::size_t t = 0; t < names.size(); ++t) {
+    files.push_back(std::make_unique<OutputFile>(names[t]));
+    write_table_csv(db, kStoreTables[t].name, files.back()->stream());
+    if (!files.back()->stream())
+      throw StoreError(fmt::format("{}: cannot write (disk full?)", quote_input(names[t])));
   }
-  for (const auto& [temporary, final_path] : files) fs::rename(temporary, final_path);
+  for (auto& file : files) file->commit();
   SqliteStatement count(db, "SELECT COUNT(*) FROM runs");
   count.step();
   return count.column_int64(0);
@@ -128,6 +155,7 @@ std::int64_t export_store_csv(const std::string& db_path, const std::string& dir
 
 std::string dump_store(const std::string& db_path, const std::vector<std::string>& omit_columns) {
   SqliteDb db = open_store_read_only(db_path);
+  ReadSnapshot snapshot(db);
   check_tables(db);
   std::ostringstream out;
   for (const auto& table : kStoreTables) {

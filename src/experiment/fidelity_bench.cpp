@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "experiment/config.h"
+#include "experiment/file_io.h"
 #include "experiment/statistics.h"
 #include "sim/simulation.h"
 
@@ -21,10 +22,8 @@ namespace sf {
 namespace {
 
 std::vector<double> read_reference_times(const std::string& path) {
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path))
-    throw ConfigError(fmt::format("{}: cannot open reference measurements", path));
-  return parse_reference_times(in, path);
+  std::istringstream in(read_input_file(path, "reference measurements"));
+  return parse_reference_times(in, quote_input(path));
 }
 
 std::vector<double> simulate_last_pickups(const FidelityBenchOptions& options, double& wall_s) {

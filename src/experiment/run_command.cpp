@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "experiment/config.h"
+#include "experiment/config_limits.h"
+#include "experiment/file_io.h"
 #include "experiment/result_json.h"
 #include "sim/simulation.h"
 #include "viewer/recorder.h"
@@ -29,27 +31,42 @@ SimConfig resolve_config(const ConfigSource& source) {
   return config;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw ConfigError(fmt::format("{}: cannot write output file", path));
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(temporary);
-      throw ConfigError(fmt::format("{}: write failed (disk full?)", path));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary);
-    throw ConfigError(fmt::format("{}: cannot write output file: {}", path, ec.message()));
-  }
-}
-
 namespace {
+
+/// Refuses, before the run, outputs that cannot be written or would overwrite the experiment
+/// file or each other, standard output asked for twice, and a recording that cannot fit.
+void check_outputs(const RunOptions& o, const SimConfig& config) {
+  std::vector<NamedPath> outputs;
+  if (o.events_csv) {
+    check_output_file("--events", *o.events_csv, true);
+    outputs.push_back({"--events", *o.events_csv});
+  }
+  if (o.replay_html) {
+    check_output_file("--replay", *o.replay_html, true);
+    outputs.push_back({"--replay", *o.replay_html});
+  }
+  std::vector<NamedPath> inputs;
+  if (!o.source.file.empty()) inputs.push_back({"the experiment file", o.source.file});
+  check_distinct_paths(inputs, {}, outputs);
+  for (const auto& output : outputs)
+    if (o.json && output.path == "-")
+      throw ConfigError(fmt::format(
+          "{} -: standard output already carries --json; give {} a file name", output.what,
+          output.what));
+  if (!o.replay_html) return;
+  const auto ticks = static_cast<std::int64_t>(config.run.max_time_s *
+                                               static_cast<double>(config.run.ticks_per_second));
+  const std::int64_t samples = recording_samples(ticks, o.replay_every_ticks);
+  const double recording = estimated_recording_memory_bytes(config.swarm.robots, samples);
+  const double total = recording + estimated_run_memory_bytes(config);
+  if (total > kMaxRunMemoryBytes)
+    throw ConfigError(fmt::format(
+        "--replay {}: recording {} samples (one every {} ticks) of {} robots needs about {:.3g} GB "
+        "of memory with the run, more than the {:.3g} GB limit; raise --replay-every-ticks or "
+        "lower run.max_time_s or swarm.robots",
+        quote_input(*o.replay_html), samples, o.replay_every_ticks, config.swarm.robots,
+        total / 1e9, kMaxRunMemoryBytes / 1e9));
+}
 
 std::string events_csv(const RunResult& result) {
   std::string out = "time_s,kind,robot,resource,x_m,y_m\n";
@@ -93,20 +110,24 @@ int run_command(const RunOptions& options) {
     fmt::print("{}", config_to_toml(config));
     return 0;
   }
+  check_outputs(options, config);
   const auto start = std::chrono::steady_clock::now();
   std::optional<Recorder> recorder;
-  if (!options.replay_html.empty()) recorder.emplace(options.replay_every_ticks);
+  if (options.replay_html) recorder.emplace(options.replay_every_ticks);
   RunResult result = simulate(config, recorder ? &recorder->hooks() : nullptr);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!options.events_csv.empty()) write_file_atomically(options.events_csv, events_csv(result));
+  std::fflush(stdout);
+  if (options.events_csv) write_output_file(*options.events_csv, events_csv(result));
   if (recorder) {
     recorder->finish(result.events);
-    write_file_atomically(options.replay_html,
-                          build_replay_html(recorder->bytes(), replay_title(config)));
+    write_output_file(*options.replay_html,
+                      build_replay_html(recorder->bytes(), replay_title(config)));
   }
+  // Standard output carries an output file ("-") instead of the summary.
+  const bool stdout_taken = options.events_csv == "-" || options.replay_html == "-";
   if (options.json) {
     fmt::print("{}", run_result_json(config, result));
-  } else if (!options.quiet) {
+  } else if (!options.quiet && !stdout_taken) {
     print_summary(config, result, options.verbose);
   }
   return 0;

@@ -24,16 +24,14 @@ struct RunOptions {
   bool print_config = false;
   bool quiet = false;
   bool verbose = false;
-  std::string events_csv;   ///< empty = none
-  std::string replay_html;  ///< empty = none
+  std::optional<std::string> events_csv;   ///< "-" = standard output
+  std::optional<std::string> replay_html;  ///< "-" = standard output
   std::int64_t replay_every_ticks = 8;
 };
 
-/// Returns the process exit status (0 ok, 2 bad input).
+/// Returns the process exit status (0 ok, 2 bad input). Every output is checked before the
+/// run starts (file_io.h): writable, not an input, not the other output; the replay's
+/// recording must fit the per-run memory limit with the run.
 int run_command(const RunOptions& options);
-
-/// Writes `text` to `path` via a temporary file and rename, so a failure leaves no partial file.
-/// Throws ConfigError naming the path on failure.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace sf

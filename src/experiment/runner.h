@@ -36,6 +36,18 @@ struct RunnerStats {
   bool stopped = false;       ///< true if the stop flag left some pending runs unstarted
 };
 
+/// Hands out the runs to start, on the calling thread: up to `want` run indices (fewer, or
+/// none, when no run is free just now, e.g. another process computes them); sets `exhausted`
+/// once no further run will ever come.
+using RunFeed = std::function<std::vector<std::int64_t>(std::size_t want, bool& exhausted)>;
+
+/// Runs what `feed` hands out on opts.jobs threads, asking it for more whenever fewer runs
+/// are queued than there are threads; otherwise as run_sweep_runs. stopped = the stop flag
+/// (or a failure) ended it before the feed was exhausted.
+RunnerStats run_fed_runs(const SweepSpec& spec, const RunFeed& feed, const RunnerOptions& opts,
+                         const std::function<void(FinishedRun&&)>& on_finished,
+                         const std::function<void()>& on_idle = {});
+
 /// Runs `pending` (run indices of `spec`, in the order they should start) on opts.jobs
 /// threads. on_finished is called on this thread, once per run, in completion order;
 /// on_idle at least every idle_period. If on_finished throws, no further run starts, the

@@ -9,7 +9,9 @@
 #include <set>
 
 #include "core/hash.h"
+#include "experiment/file_io.h"
 #include "experiment/result_json.h"
+#include "experiment/store_claims.h"
 
 namespace sf {
 
@@ -31,6 +33,9 @@ CREATE TABLE IF NOT EXISTS pickups (run_id INTEGER NOT NULL, idx INTEGER NOT NUL
   time_s REAL NOT NULL, PRIMARY KEY (run_id, idx));
 CREATE TABLE IF NOT EXISTS deliveries (run_id INTEGER NOT NULL, idx INTEGER NOT NULL,
   time_s REAL NOT NULL, PRIMARY KEY (run_id, idx));
+CREATE TABLE IF NOT EXISTS claims (
+  sweep_id INTEGER NOT NULL, run_index INTEGER NOT NULL, owner TEXT NOT NULL,
+  heartbeat_s REAL NOT NULL, PRIMARY KEY (sweep_id, run_index));
 )";
 
 constexpr std::string_view kRunColumns =
@@ -92,16 +97,22 @@ std::set<std::string> column_names(SqliteDb& db, std::string_view table) {
 void check_existing_store(SqliteDb& db) {
   const auto tables = table_names(db);
   if (tables.empty()) return;
+  if (tables.count("evolutions") || tables.count("genomes"))
+    throw StoreError(fmt::format(
+        "{}: an evolve checkpoint store (written by swarmforage evolve), not a sweep result "
+        "store; use another --db file",
+        quote_input(db.path())));
   if (!tables.count("meta") || !tables.count("runs") || !tables.count("sweeps"))
     throw StoreError(
         fmt::format("{}: an SQLite database but not a swarmforage result store "
                     "(no meta/sweeps/runs tables); use a new --db file",
-                    db.path()));
+                    quote_input(db.path())));
   SqliteStatement query(db, "SELECT value FROM meta WHERE key = 'schema_version'");
   const std::string version = query.step() ? query.column_text(0) : "none";
   if (version != std::to_string(kStoreSchemaVersion))
     throw StoreError(fmt::format("{}: store schema version {}, this swarmforage writes version {}",
-                                 db.path(), version, kStoreSchemaVersion));
+                                 quote_input(db.path()), quote_input(version),
+                                 kStoreSchemaVersion));
 }
 
 /// Creates missing tables, and columns for configuration keys added since the file was made.
@@ -121,11 +132,7 @@ void ensure_schema(SqliteDb& db, const std::vector<ConfigEntry>& entries) {
 }
 
 void open_pragmas(SqliteDb& db) {
-  try {
-    db.exec("PRAGMA journal_mode = WAL");
-  } catch (const StoreError&) {
-    throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)", db.path()));
-  }
+  set_wal_mode(db);
   db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
 }
 
@@ -161,7 +168,8 @@ struct ResultStore::Impl {
   }
   SqliteDb db;
   std::optional<SqliteStatement> status, insert_run, insert_milestone, insert_pickup,
-      insert_delivery;
+      insert_delivery, drop_claim;
+  double last_heartbeat_s = claim_clock_s();
 
   void prepare() {
     if (status) return;
@@ -170,6 +178,7 @@ struct ResultStore::Impl {
     insert_milestone.emplace(db, "INSERT INTO milestones VALUES (?, ?, ?, ?)");
     insert_pickup.emplace(db, "INSERT INTO pickups VALUES (?, ?, ?)");
     insert_delivery.emplace(db, "INSERT INTO deliveries VALUES (?, ?, ?)");
+    drop_claim.emplace(db, "DELETE FROM claims WHERE sweep_id = ? AND run_index = ?");
   }
   std::optional<std::string> status_of(std::int64_t run_id);
   void delete_run(std::int64_t run_id);
@@ -237,10 +246,13 @@ void ResultStore::Impl::write_times(SqliteStatement& insert, std::int64_t run_id
 }
 
 NewStoreFiles::NewStoreFiles(const std::string& path) {
+  // SQLite follows a symbolic link and puts its side files beside the target.
+  const std::string target = resolved_path(path).string();
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-    const std::string file = path + suffix;
+    const std::string file = target + suffix;
     std::error_code error;
-    if (!std::filesystem::exists(file, error) && !error) missing_.push_back(file);
+    const auto status = std::filesystem::symlink_status(file, error);
+    if (status.type() == std::filesystem::file_type::not_found) missing_.push_back(file);
   }
 }
 
@@ -275,6 +287,12 @@ std::vector<StoredSweep> ResultStore::sweeps() {
 
 StoredSweep ResultStore::add_sweep(const SweepRecord& r) {
   SqliteTransaction transaction(impl_->db);
+  const StoredSweep added = insert_sweep(r);
+  transaction.commit();
+  return added;
+}
+
+StoredSweep ResultStore::insert_sweep(const SweepRecord& r) {
   SqliteStatement insert(impl_->db,
                          "INSERT INTO sweeps (name, file_path, file_text, sweep_hash, base_config, "
                          "axes, replicates, seed, total_runs, first_run_id) VALUES (?, ?, ?, ?, ?, "
@@ -288,10 +306,174 @@ StoredSweep ResultStore::add_sweep(const SweepRecord& r) {
   insert.bind(9, r.total_runs);
   insert.run();
   const std::int64_t id = sqlite3_last_insert_rowid(impl_->db.handle());
-  transaction.commit();
   for (auto& sweep : sweeps())
     if (sweep.sweep_id == id) return sweep;
   throw StoreError(fmt::format("{}: the new sweep row vanished", path()));
+}
+
+StoredSweep ResultStore::join_or_add_sweep(const SweepRecord& record, bool force_new) {
+  SqliteTransaction transaction(impl_->db);  // BEGIN IMMEDIATE: one writer looks and adds
+  const auto stored = sweeps();
+  std::vector<StoredSweep> same;
+  for (const auto& sweep : stored)
+    if (sweep.sweep_hash == record.sweep_hash) same.push_back(sweep);
+  if (same.size() > 1)
+    throw StoreError(fmt::format(
+        "{}: damaged store: sweep '{}' (hash {}) is stored {} times (ids {} and {}; two sweeps "
+        "started at once by an older swarmforage); keep one of them, or use another --db",
+        quote_input(path()), quote_input(record.name), record.sweep_hash, same.size(),
+        same[0].sweep_id, same[1].sweep_id));
+  if (same.size() == 1) return same.front();
+  if (!stored.empty() && !force_new) {
+    const auto& last = stored.back();
+    const std::string others =
+        stored.size() > 1 ? fmt::format(" and {} other sweep(s)", stored.size() - 1) : "";
+    throw ConfigError(fmt::format(
+        "{}: holds sweep '{}' (hash {}){}, not this sweep '{}' (hash {}); use --force-new-sweep "
+        "to add it to this store, or another --db file",
+        quote_input(path()), quote_input(last.name), quote_input(last.sweep_hash), others,
+        quote_input(record.name), record.sweep_hash));
+  }
+  const StoredSweep added = insert_sweep(record);
+  transaction.commit();
+  return added;
+}
+
+void ResultStore::check_sweep(const StoredSweep& sweep, const SweepSpec& spec) {
+  SqliteDb& db = impl_->db;
+  auto damaged = [&](const std::string& what) {
+    return StoreError(fmt::format(
+        "{}: damaged store: sweep '{}' (id {}): {}; repair the store or use another --db",
+        quote_input(path()), quote_input(sweep.name), sweep.sweep_id, what));
+  };
+  // Every sweep row: typed columns and disjoint run-id ranges [first, first + total).
+  SqliteStatement rows(db,
+                       "SELECT sweep_id, typeof(total_runs), typeof(first_run_id), total_runs, "
+                       "first_run_id FROM sweeps ORDER BY first_run_id, sweep_id");
+  std::int64_t previous_end = 1, previous_id = 0;
+  while (rows.step()) {
+    const std::int64_t id = rows.column_int64(0);
+    if (rows.column_text(1) != "integer" || rows.column_text(2) != "integer")
+      throw damaged(fmt::format("sweep id {} has a total_runs or first_run_id that is not an "
+                                "integer",
+                                id));
+    const std::int64_t total = rows.column_int64(3), first = rows.column_int64(4);
+    if (total < 1 || total > kMaxSweepRuns || first < 1 || first > (std::int64_t{1} << 60))
+      throw damaged(fmt::format("sweep id {} claims {} runs from run id {}", id, total, first));
+    if (first < previous_end)
+      throw damaged(fmt::format("the run ids of sweeps {} and {} overlap", previous_id, id));
+    previous_end = first + total;
+    previous_id = id;
+  }
+  if (sweep.total_runs != spec.run_count())
+    throw damaged(fmt::format("total_runs is {}, the sweep file makes {} runs", sweep.total_runs,
+                              spec.run_count()));
+  // Every run row of the sweep: where it sits in the matrix, its status and seed.
+  SqliteStatement runs(db,
+                       "SELECT run_id, typeof(run_index), run_index, cell_index, replicate, seed, "
+                       "status FROM runs WHERE sweep_id = ?");
+  runs.bind(1, sweep.sweep_id);
+  while (runs.step()) {
+    const std::int64_t run_id = runs.column_int64(0), index = runs.column_int64(2);
+    if (runs.column_text(1) != "integer" || index < 0 || index >= sweep.total_runs ||
+        run_id != sweep.first_run_id + index)
+      throw damaged(fmt::format("run id {} has run_index {} (expected run_id - first_run_id = {})",
+                                run_id, quote_input(runs.column_text(2)),
+                                run_id - sweep.first_run_id));
+    const std::string status = runs.column_text(6);
+    if (status != "done" && status != "failed")
+      throw damaged(fmt::format("run {} has status '{}' (expected 'done' or 'failed')", index,
+                                quote_input(status)));
+    const std::int64_t cell = index / spec.replicates, replicate = index % spec.replicates;
+    if (runs.column_int64(3) != cell || runs.column_int64(4) != replicate)
+      throw damaged(fmt::format("run {} is stored as cell {}, replicate {} (expected {}, {})",
+                                index, runs.column_int64(3), runs.column_int64(4), cell,
+                                replicate));
+    if (runs.column_int64(5) != run_seed(spec, cell, replicate))
+      throw damaged(fmt::format("run {} has seed {}, the sweep derives {}", index,
+                                runs.column_int64(5), run_seed(spec, cell, replicate)));
+  }
+  SqliteStatement strays(db,
+                         "SELECT run_id, sweep_id FROM runs WHERE run_id >= ? AND run_id < ? AND "
+                         "sweep_id != ? LIMIT 1");
+  strays.bind(1, sweep.first_run_id);
+  strays.bind(2, sweep.first_run_id + sweep.total_runs);
+  strays.bind(3, sweep.sweep_id);
+  if (strays.step())
+    throw damaged(fmt::format("run id {} in its range belongs to sweep id {}",
+                              strays.column_int64(0), strays.column_int64(1)));
+}
+
+std::vector<std::int64_t> ResultStore::claim_runs(const StoredSweep& sweep,
+                                                  std::deque<std::int64_t>& candidates,
+                                                  std::size_t want, bool skip_failed,
+                                                  std::vector<std::int64_t>& busy,
+                                                  std::string& busy_owner) {
+  std::vector<std::int64_t> claimed;
+  if (candidates.empty() || want == 0) return claimed;
+  SqliteDb& db = impl_->db;
+  SqliteTransaction transaction(db);
+  SqliteStatement status(db, "SELECT status FROM runs WHERE run_id = ?");
+  SqliteStatement claim(db,
+                        "SELECT owner, heartbeat_s FROM claims WHERE sweep_id = ? AND "
+                        "run_index = ?");
+  SqliteStatement insert(db, "INSERT OR REPLACE INTO claims VALUES (?, ?, ?, ?)");
+  const double now = claim_clock_s();
+  while (!candidates.empty() && claimed.size() < want) {
+    const std::int64_t index = candidates.front();
+    candidates.pop_front();
+    status.bind(1, sweep.first_run_id + index);
+    const std::string state = status.step() ? status.column_text(0) : "";
+    status.reset();
+    if (state == "done" || (skip_failed && state == "failed")) continue;
+    claim.bind(1, sweep.sweep_id);
+    claim.bind(2, index);
+    if (claim.step()) {
+      const std::string owner = claim.column_text(0);
+      const bool taken = owner != claim_owner() &&
+                         claim_owner_alive(owner, claim.column_double(1), now);
+      claim.reset();
+      if (taken) {
+        busy.push_back(index);
+        busy_owner = owner;
+        continue;
+      }
+    } else {
+      claim.reset();
+    }
+    insert.bind(1, sweep.sweep_id);
+    insert.bind(2, index);
+    insert.bind(3, std::string_view(claim_owner()));
+    insert.bind(4, now);
+    insert.run();
+    claimed.push_back(index);
+  }
+  transaction.commit();
+  return claimed;
+}
+
+void ResultStore::heartbeat_claims() {
+  const double now = claim_clock_s();
+  if (now - impl_->last_heartbeat_s < kClaimHeartbeat_s) return;
+  impl_->last_heartbeat_s = now;
+  SqliteStatement update(impl_->db, "UPDATE claims SET heartbeat_s = ? WHERE owner = ?");
+  update.bind(1, now);
+  update.bind(2, std::string_view(claim_owner()));
+  update.run();
+}
+
+void ResultStore::release_claims() {
+  SqliteStatement drop(impl_->db, "DELETE FROM claims WHERE owner = ?");
+  drop.bind(1, std::string_view(claim_owner()));
+  drop.run();
+}
+
+std::int64_t ResultStore::done_count(std::int64_t sweep_id) {
+  SqliteStatement query(impl_->db,
+                        "SELECT COUNT(*) FROM runs WHERE sweep_id = ? AND status = 'done'");
+  query.bind(1, sweep_id);
+  query.step();
+  return query.column_int64(0);
 }
 
 std::vector<std::int64_t> ResultStore::done_runs(std::int64_t sweep_id) {
@@ -309,9 +491,15 @@ bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run, const
   impl_->prepare();
   const std::int64_t run_id = sweep.first_run_id + run.run_index;
   SqliteTransaction transaction(impl_->db);
+  impl_->drop_claim->bind(1, sweep.sweep_id);
+  impl_->drop_claim->bind(2, run.run_index);
+  impl_->drop_claim->run();
   const auto status = impl_->status_of(run_id);
-  if (status == "done") return false;
-  if (status) impl_->delete_run(run_id);
+  if (status == "done") {  // another process on this store stored it first
+    transaction.commit();
+    return false;
+  }
+  impl_->delete_run(run_id);  // a failed attempt, or rows a damaged store left behind
   impl_->write_row(run_id, sweep.sweep_id, run, result, error);
   if (!error.empty()) {  // a failed run has no events worth storing
     transaction.commit();

@@ -3,6 +3,7 @@
 // in docs/store-schema.md. One writer; every finished run is one transaction (its runs,
 // milestones, pickups and deliveries rows), so a crash never leaves half a run.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -64,23 +65,49 @@ class ResultStore {
   const std::string& path() const;
   std::vector<StoredSweep> sweeps();
   StoredSweep add_sweep(const SweepRecord& record);
+  /// The stored sweep with the record's hash, else a new one (in an empty store, or with
+  /// `force_new`): looked up and added in one write transaction, so that two processes
+  /// starting the same sweep on one store get one sweep row and both join it. Throws
+  /// ConfigError if the store holds another sweep and not `force_new`.
+  StoredSweep join_or_add_sweep(const SweepRecord& record, bool force_new);
+  /// Checks what the store holds for `sweep` against the spec it is resumed with (run count,
+  /// run ids, indices, seeds, statuses, run-id ranges of the other sweeps); throws StoreError
+  /// "PATH: damaged store: ..." naming the first problem.
+  void check_sweep(const StoredSweep& sweep, const SweepSpec& spec);
   /// run_index of every run of the sweep with status 'done', ascending.
   std::vector<std::int64_t> done_runs(std::int64_t sweep_id);
-  /// Writes one run in one transaction, replacing an earlier failed attempt. `error`
-  /// non-empty marks the run 'failed' (the message goes to extras.error; no milestones,
-  /// pickups or deliveries rows). Returns false
-  /// (and writes nothing) if the run is already 'done'.
+  /// Writes one run in one transaction, replacing an earlier failed attempt, and drops its
+  /// claim. `error` non-empty marks the run 'failed' (the message goes to extras.error; no
+  /// milestones, pickups or deliveries rows). Returns false (and writes nothing) if the run
+  /// is already 'done'.
   bool write_run(const StoredSweep& sweep, const SweepRun& run, const RunResult& result,
                  std::string_view error = {});
 
+  /// Claims (in one transaction) up to `want` runs of `candidates`, taken from the front:
+  /// runs already done (or, with `skip_failed`, failed) are dropped, runs claimed by another
+  /// live process are appended to `busy` (their owner to `busy_owner`); the others are
+  /// claimed for this process and returned. See store_claims.h.
+  std::vector<std::int64_t> claim_runs(const StoredSweep& sweep,
+                                       std::deque<std::int64_t>& candidates, std::size_t want,
+                                       bool skip_failed, std::vector<std::int64_t>& busy,
+                                       std::string& busy_owner);
+  /// Refreshes the heartbeat of this process's claims (at most every kClaimHeartbeat_s).
+  void heartbeat_claims();
+  /// Drops every claim of this process (runs not finished are free again).
+  void release_claims();
+  /// Runs of the sweep with status 'done'.
+  std::int64_t done_count(std::int64_t sweep_id);
+
  private:
+  StoredSweep insert_sweep(const SweepRecord& record);  ///< inside a transaction
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
 /// The files of a store (the file, -wal, -shm, -journal) that do not exist yet, so that a
 /// store that fails to open can delete those SQLite created meanwhile (call only once the
-/// connection is closed).
+/// connection is closed). Symbolic links are followed as SQLite follows them: a dangling
+/// link is not "missing" (the link itself is never removed), its target is.
 class NewStoreFiles {
  public:
   explicit NewStoreFiles(const std::string& path);

@@ -4,6 +4,9 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <thread>
+
 namespace sf {
 
 namespace {
@@ -20,7 +23,7 @@ SqliteDb::SqliteDb(const std::string& path, Mode mode) : path_(path) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
     db_ = nullptr;
-    throw StoreError(fmt::format("{}: cannot open the database: {}", path, message));
+    throw StoreError(fmt::format("{}: cannot open the database: {}", quote_input(path), message));
   }
   sqlite3_busy_timeout(db_, kBusyTimeout_ms);
   if (mode == Mode::kQueryOnly) exec("PRAGMA query_only = 1");
@@ -33,12 +36,12 @@ void SqliteDb::exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
     const std::string text = message ? message : sqlite3_errmsg(db_);
     sqlite3_free(message);
-    throw StoreError(fmt::format("{}: {}", path_, text));
+    throw StoreError(fmt::format("{}: {}", quote_input(path_), text));
   }
 }
 
 void SqliteDb::fail(std::string_view what) const {
-  throw StoreError(fmt::format("{}: {}: {}", path_, what, sqlite3_errmsg(db_)));
+  throw StoreError(fmt::format("{}: {}: {}", quote_input(path_), what, sqlite3_errmsg(db_)));
 }
 
 SqliteStatement::SqliteStatement(SqliteDb& db, const std::string& sql) : db_(db) {
@@ -116,6 +119,35 @@ SqliteTransaction::~SqliteTransaction() {
 void SqliteTransaction::commit() {
   db_.exec("COMMIT");
   open_ = false;
+}
+
+void set_wal_mode(SqliteDb& db) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeout_ms);
+  for (;;) {
+    sqlite3_stmt* statement = nullptr;
+    int rc = sqlite3_prepare_v2(db.handle(), "PRAGMA journal_mode = WAL", -1, &statement, nullptr);
+    std::string mode;
+    if (rc == SQLITE_OK) {
+      rc = sqlite3_step(statement);
+      if (rc == SQLITE_ROW) {
+        const auto* text = sqlite3_column_text(statement, 0);
+        mode = text ? reinterpret_cast<const char*>(text) : "";
+      }
+    }
+    const std::string message = sqlite3_errmsg(db.handle());
+    sqlite3_finalize(statement);
+    if (rc == SQLITE_ROW && mode == "wal") return;
+    const int primary = rc & 0xff;
+    if (primary == SQLITE_NOTADB)
+      throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)",
+                                   quote_input(db.path())));
+    const bool retry = primary == SQLITE_BUSY || primary == SQLITE_LOCKED || rc == SQLITE_ROW;
+    if (!retry || std::chrono::steady_clock::now() > deadline)
+      throw StoreError(fmt::format(
+          "{}: cannot switch the store to WAL mode: {}", quote_input(db.path()),
+          rc == SQLITE_ROW ? fmt::format("it stays in journal mode '{}'", mode) : message));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 std::string sql_identifier(std::string_view name) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "experiment/config.h"
+
 struct sqlite3;
 struct sqlite3_stmt;
 
@@ -15,7 +17,7 @@ namespace sf {
 /// A result-store problem; what() is one line starting with the database path.
 class StoreError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StoreError(const std::string& message) : std::runtime_error(error_line(message)) {}
 };
 
 class SqliteDb {
@@ -89,6 +91,11 @@ class SqliteTransaction {
   SqliteDb& db_;
   bool open_ = true;
 };
+
+/// PRAGMA journal_mode = WAL, retried while another connection holds the lock (two
+/// processes opening a new store at once); throws StoreError: "not an SQLite database" only
+/// when SQLite says so, else why the mode could not be set.
+void set_wal_mode(SqliteDb& db);
 
 /// `name` as a double-quoted SQL identifier ("swarm.algorithm").
 std::string sql_identifier(std::string_view name);

@@ -68,18 +68,20 @@ SweepRun sweep_run(const SweepSpec& spec, std::int64_t run_index) {
 void validate_sweep_cells(const SweepSpec& spec) {
   double sweep_robot_ticks = 0.0;
   for (std::int64_t cell = 0; cell < spec.cell_count(); ++cell) {
-    const std::string origin = spec.axes.empty() ? spec.file_path
-                                                 : fmt::format("{}: cell {} ({})", spec.file_path,
-                                                               cell, describe_cell(spec, cell));
+    const std::string file = quote_input(spec.file_path);
+    const std::string origin =
+        spec.axes.empty() ? file
+                          : fmt::format("{}: cell {} ({})", file, cell,
+                                        quote_input(describe_cell(spec, cell)));
     const SimConfig config = sweep_run(spec, cell * spec.replicates).config;
     validate_config(config, origin);
-    sweep_robot_ticks += robot_ticks(config) * static_cast<double>(spec.replicates);
+    sweep_robot_ticks += estimated_run_work(config) * static_cast<double>(spec.replicates);
   }
   if (sweep_robot_ticks > kMaxRobotTicksPerSweep)
     throw ConfigError(fmt::format(
         "{}: the sweep's {} runs need {:.3g} robot-ticks (robots x ticks at run.max_time_s), "
         "more than the {:.3g} limit; lower the replicates, the axes or the run sizes",
-        spec.file_path, spec.run_count(), sweep_robot_ticks, kMaxRobotTicksPerSweep));
+        quote_input(spec.file_path), spec.run_count(), sweep_robot_ticks, kMaxRobotTicksPerSweep));
 }
 
 std::string sweep_hash(const SweepSpec& spec) {

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <deque>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -12,10 +14,12 @@
 #include <thread>
 
 #include "experiment/bad_input.h"
+#include "experiment/file_io.h"
 #include "experiment/mpi_sweep.h"
 #include "experiment/progress.h"
 #include "experiment/runner.h"
 #include "experiment/stop_signals.h"
+#include "experiment/store_claims.h"
 #include "experiment/store.h"
 #include "experiment/sweep.h"
 #include "sim/simulation.h"
@@ -33,38 +37,18 @@ struct PreparedSweep {
   int jobs = 1;
 };
 
-void check_db_target(const std::string& db) {
-  namespace fs = std::filesystem;
+/// The --db file: a regular file (or none yet) that can be written, not the sweep file, and
+/// SQLite if it has any bytes.
+void check_db_target(const SweepOptions& options) {
+  check_store_target(options.db);
+  check_distinct_paths({{"the sweep file", options.file}}, {}, {{"--db", options.db}});
   std::error_code error;
-  if (!fs::exists(db, error)) return;
-  if (fs::is_directory(db, error))
-    throw ConfigError(fmt::format("{}: is a directory; --db needs a store file", db));
-  if (fs::file_size(db, error) > 0 && !has_sqlite_header(db))
+  if (std::filesystem::is_regular_file(options.db, error) &&
+      std::filesystem::file_size(options.db, error) > 0 && !error &&
+      !has_sqlite_header(options.db))
     throw ConfigError(fmt::format(
-        "{}: not an SQLite database; refusing to write into it (choose another --db)", db));
-  if (access(db.c_str(), W_OK) != 0)
-    throw ConfigError(
-        fmt::format("{}: the store is read-only ({}); make it writable or choose another --db", db,
-                    std::strerror(errno)));
-}
-
-/// The stored sweep with the same hash, a new sweep in an empty store (or with --force-new-sweep);
-/// refuses to mix a different sweep into a store that holds one.
-StoredSweep select_sweep(ResultStore& store, const SweepSpec& spec, bool force_new) {
-  const std::string hash = sweep_hash(spec);
-  const auto stored = store.sweeps();
-  for (const auto& sweep : stored)
-    if (sweep.sweep_hash == hash) return sweep;
-  if (!stored.empty() && !force_new) {
-    const auto& last = stored.back();
-    const std::string others =
-        stored.size() > 1 ? fmt::format(" and {} other sweep(s)", stored.size() - 1) : "";
-    throw ConfigError(fmt::format(
-        "{}: holds sweep '{}' (hash {}){}, not this sweep '{}' (hash {}); use --force-new-sweep "
-        "to add it to this store, or another --db file",
-        store.path(), last.name, last.sweep_hash, others, spec.name, hash));
-  }
-  return store.add_sweep(make_sweep_record(spec));
+        "{}: not an SQLite database; refusing to write into it (choose another --db)",
+        quote_input(options.db)));
 }
 
 std::vector<std::int64_t> pending_runs(std::int64_t total, const std::vector<std::int64_t>& done) {
@@ -83,13 +67,14 @@ PreparedSweep prepare(const SweepOptions& options) {
   if (options.jobs < 0 || options.jobs > kMaxJobs)
     throw ConfigError(
         fmt::format("--jobs {}: expected 0 (all cores) to {} threads", options.jobs, kMaxJobs));
-  if (options.db.empty()) throw ConfigError("sweep: --db FILE is required");
+  if (options.db.empty()) throw ConfigError("--db: expected a store file name, got an empty string");
   PreparedSweep p;
   p.spec = load_sweep_file(options.file, {options.sets, options.replicates});
   validate_sweep_cells(p.spec);
-  check_db_target(options.db);
+  check_db_target(options);
   p.store = std::make_unique<ResultStore>(options.db);
-  p.sweep = select_sweep(*p.store, p.spec, options.force_new_sweep);
+  p.sweep = p.store->join_or_add_sweep(make_sweep_record(p.spec), options.force_new_sweep);
+  p.store->check_sweep(p.sweep, p.spec);
   p.pending = pending_runs(p.spec.run_count(), p.store->done_runs(p.sweep.sweep_id));
   const unsigned cores = std::thread::hardware_concurrency();
   p.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(cores > 0 ? cores : 1);
@@ -102,35 +87,127 @@ std::string describe_failure(const SweepSpec& spec, const FinishedRun& f) {
                      cell, f.run.replicate, f.run.config.run.seed, f.error);
 }
 
+/// Hands out the pending runs as claims in the store (store_claims.h), so that another
+/// process on the same store computes other runs. Runs another live process has claimed are
+/// looked at again once the rest is handed out (about every second): done by then, they are
+/// dropped; their owner gone, they are claimed.
+class ClaimFeed {
+ public:
+  ClaimFeed(ResultStore& store, const StoredSweep& sweep, const std::vector<std::int64_t>& pending)
+      : store_(store), sweep_(sweep), candidates_(pending.begin(), pending.end()) {}
+
+  std::vector<std::int64_t> next(std::size_t want, bool& exhausted) {
+    std::vector<std::int64_t> runs =
+        store_.claim_runs(sweep_, candidates_, want, false, busy_, busy_owner_);
+    const auto now = std::chrono::steady_clock::now();
+    if (runs.size() < want && candidates_.empty() && !busy_.empty() &&
+        now - last_look_ >= std::chrono::seconds(1)) {
+      last_look_ = now;
+      std::deque<std::int64_t> again(busy_.begin(), busy_.end());
+      busy_.clear();
+      const auto more =
+          store_.claim_runs(sweep_, again, want - runs.size(), true, busy_, busy_owner_);
+      busy_.insert(busy_.end(), again.begin(), again.end());
+      runs.insert(runs.end(), more.begin(), more.end());
+    }
+    exhausted = candidates_.empty() && busy_.empty();
+    return runs;
+  }
+  /// Runs left that another process is computing (once nothing else is left).
+  std::size_t waiting_for() const { return candidates_.empty() ? busy_.size() : 0; }
+  const std::string& other_owner() const { return busy_owner_; }
+
+ private:
+  ResultStore& store_;
+  const StoredSweep& sweep_;
+  std::deque<std::int64_t> candidates_;
+  std::vector<std::int64_t> busy_;
+  std::string busy_owner_;
+  std::chrono::steady_clock::time_point last_look_{};
+};
+
+/// Drops this process's claims however the sweep ends (the runs it did not finish are free).
+struct ClaimRelease {
+  ResultStore& store;
+  ~ClaimRelease() {
+    try {
+      store.release_claims();
+    } catch (const StoreError&) {  // the store failed; stale claims of a gone process lapse
+    }
+  }
+};
+
 int summarize(const PreparedSweep& p, const Progress& progress, const RunnerStats& stats,
               int jobs) {
   const auto& name = p.spec.name;
   const std::int64_t total = p.spec.run_count();
+  const std::int64_t done = p.store->done_count(p.sweep.sweep_id);
   if (stats.stopped && StopSignals::signal_number() != 0) {
     fmt::print(stderr,
                "{}: interrupted; {}/{} runs done in {}, {} left: run the same command to "
                "resume\n",
-               name, progress.done(), total, p.store->path(), total - progress.done());
+               name, done, total, quote_input(p.store->path()), total - done);
     return 128 + StopSignals::signal_number();
   }
   fmt::print(stderr,
              "{}: {}/{} runs done ({} now, {} failed) in {:.1f} s, {:.2f} runs/s on {} "
              "thread(s) -> {}\n",
-             name, progress.done() - progress.failed(), total, progress.finished_now(),
-             progress.failed(), progress.elapsed_s(), progress.rate_per_s(), jobs, p.store->path());
-  if (progress.failed() == 0) return 0;
-  fmt::print(stderr,
-             "{}: {} run(s) failed (status 'failed', message in extras.error); run the "
-             "same command to retry them\n",
-             name, progress.failed());
-  return 1;
+             name, done, total, progress.finished_now(), progress.failed(), progress.elapsed_s(),
+             progress.rate_per_s(), jobs, quote_input(p.store->path()));
+  if (progress.failed() > 0) {
+    fmt::print(stderr,
+               "{}: {} run(s) failed (status 'failed', message in extras.error); run the "
+               "same command to retry them\n",
+               name, progress.failed());
+    return 1;
+  }
+  if (done < total) {  // failed in another process sharing the store (it said so)
+    fmt::print(stderr,
+               "{}: {} run(s) are not done (another process on this store stored them as "
+               "failed); run the same command to retry them\n",
+               name, total - done);
+    return 1;
+  }
+  return 0;
+}
+
+/// The MPI farm (or another SweepRunsFn) takes a fixed list: claim every free pending run,
+/// run them, and repeat while runs claimed by another process remain.
+RunnerStats run_in_rounds(const SweepOptions& options, PreparedSweep& p, ClaimFeed& feed,
+                          const RunnerOptions& runner,
+                          const std::function<void(FinishedRun&&)>& on_finished,
+                          const std::function<void()>& on_idle) {
+  RunnerStats total;
+  for (;;) {
+    bool exhausted = false;
+    const std::vector<std::int64_t> runs = feed.next(p.pending.size(), exhausted);
+    if (!runs.empty()) {
+      const RunnerStats stats = options.run_runs(p.spec, runs, runner, on_finished, on_idle);
+      total.finished += stats.finished;
+      if (stats.stopped) {
+        total.stopped = true;
+        return total;
+      }
+    } else if (exhausted) {
+      return total;
+    } else {
+      for (int i = 0; i < 10 && !StopSignals::requested(); ++i) {
+        on_idle();
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+    if (StopSignals::requested()) {
+      total.stopped = true;
+      return total;
+    }
+  }
 }
 
 int execute(PreparedSweep& p, const SweepOptions& options) {
   const std::int64_t total = p.spec.run_count();
   if (p.pending.empty()) {
     fmt::print(stderr, "{}: all {} runs already done in {}; nothing to run\n", p.spec.name, total,
-               p.store->path());
+               quote_input(p.store->path()));
     return 0;
   }
   const int jobs = static_cast<int>(std::min<std::size_t>(p.jobs, p.pending.size()));
@@ -140,11 +217,13 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
                "thread(s) -> {}\n",
                p.spec.name, total, p.spec.cell_count(), p.spec.replicates,
                total - static_cast<std::int64_t>(p.pending.size()), p.pending.size(), jobs,
-               p.store->path());
+               quote_input(p.store->path()));
   StopSignals signals;
   Progress progress(p.spec.name, total, total - static_cast<std::int64_t>(p.pending.size()),
                     progress_style_for(stderr, options.quiet));
-  bool announced_stop = false;
+  ClaimRelease release{*p.store};
+  ClaimFeed feed(*p.store, p.sweep, p.pending);
+  bool announced_stop = false, announced_wait = false;
   auto on_finished = [&](FinishedRun&& f) {
     p.store->write_run(p.sweep, f.run, f.result, f.error);
     progress.add_finished(!f.error.empty());
@@ -152,6 +231,7 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
     progress.refresh();
   };
   auto on_idle = [&] {
+    p.store->heartbeat_claims();
     if (StopSignals::requested() && !announced_stop) {
       progress.message(
           fmt::format("{}: stopping: finishing the runs in flight (again to abort "
@@ -159,14 +239,27 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
                       p.spec.name));
       announced_stop = true;
     }
+    if (feed.waiting_for() > 0 && !announced_wait && !options.quiet) {
+      progress.message(fmt::format(
+          "{}: waiting for {} run(s) that another swarmforage process ({}) is computing in {}",
+          p.spec.name, feed.waiting_for(), describe_claim_owner(feed.other_owner()),
+          quote_input(p.store->path())));
+      announced_wait = true;
+    }
     progress.refresh();
   };
   const RunnerOptions runner{jobs, &StopSignals::requested(),
                              [](const SimConfig& config) { return simulate(config); }};
   RunnerStats stats;
   try {
-    stats = options.run_runs ? options.run_runs(p.spec, p.pending, runner, on_finished, on_idle)
-                             : run_sweep_runs(p.spec, p.pending, runner, on_finished, on_idle);
+    if (options.run_runs) {
+      stats = run_in_rounds(options, p, feed, runner, on_finished, on_idle);
+    } else {
+      const RunFeed next = [&](std::size_t want, bool& exhausted) {
+        return feed.next(want, exhausted);
+      };
+      stats = run_fed_runs(p.spec, next, runner, on_finished, on_idle);
+    }
   } catch (const StoreError& e) {  // e.g. disk full: every run stored so far is whole
     progress.clear();
     fmt::print(stderr,

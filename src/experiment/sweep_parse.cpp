@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
+
+#include "experiment/file_io.h"
 
 #include "experiment/sweep.h"
 
@@ -20,7 +23,7 @@ constexpr std::string_view kAlgorithmKeys[] = {"swarm.algorithm", "arpc.variant"
 
 std::string origin_of(std::string_view file, const toml::node& node) {
   const auto& where = node.source().begin;
-  return where.line ? fmt::format("{}:{}", file, where.line) : std::string(file);
+  return where.line ? fmt::format("{}:{}", quote_input(file), where.line) : quote_input(file);
 }
 
 /// A scalar TOML value as a ConfigValue; lists and tables are errors.
@@ -45,11 +48,6 @@ void reject_run_seed(std::string_view key, std::string_view origin) {
   if (key == "run.seed")
     throw ConfigError(fmt::format(
         "{}: key 'run.seed': run seeds are derived from [sweep] seed; set that instead", origin));
-}
-
-const ConfigEntry& entry_for(const std::vector<ConfigEntry>& entries, std::string_view key) {
-  return *std::find_if(entries.begin(), entries.end(),
-                       [&](const ConfigEntry& e) { return e.key == key; });
 }
 
 void apply_base_section(SimConfig& base, std::string_view file, std::string_view section,
@@ -82,17 +80,21 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
   if (list->empty())
     throw ConfigError(
         fmt::format("{}: axis '{}': empty list (give at least one value)", axis.origin, key));
+  // Values are compared by value: the canonical text of each (the setter makes -0.0 0.0, and
+  // 8 and 8.0 of a real key are the same real), in a hash set, so a long axis stays linear.
   SimConfig scratch;
+  std::unordered_map<std::string, std::string> seen;  // canonical text -> where
+  axis.values.reserve(list->size());
+  axis.texts.reserve(list->size());
   for (const auto& element : *list) {
     const std::string origin = origin_of(file, element);
     const ConfigValue value = scalar_value(element, origin, key, " inside an axis list");
     set_config_value(scratch, key, value, origin);  // type and range check
-    // `entries` must outlive `entry` (a reference into a temporary dangled here).
-    const std::vector<ConfigEntry> entries = config_entries(scratch);
-    const ConfigEntry& entry = entry_for(entries, key);
-    if (std::find(axis.texts.begin(), axis.texts.end(), entry.text) != axis.texts.end())
-      throw ConfigError(
-          fmt::format("{}: axis '{}': value {} appears twice", origin, key, entry.text));
+    const ConfigEntry entry = *config_entry(scratch, key);
+    const auto [where, fresh] = seen.emplace(entry.text, origin);
+    if (!fresh)
+      throw ConfigError(fmt::format("{}: axis '{}': value {} appears twice (first at {})", origin,
+                                    key, quote_input(entry.text), where->second));
     axis.kind = entry.kind;
     axis.values.push_back(value);
     axis.texts.push_back(entry.text);
@@ -116,11 +118,48 @@ void collect_axes(std::string_view file, const toml::table& table, const std::st
   }
 }
 
+/// Where each axis key is given (a key spelled twice is refused before any value is read),
+/// and the cell count the lists make, checked against the run limit before they are parsed.
+struct AxisKeyCheck {
+  std::unordered_map<std::string, const toml::node*> seen;
+  double cells = 1.0;
+};
+
+void check_axis_keys(std::string_view file, const toml::table& table, const std::string& prefix,
+                     AxisKeyCheck& check) {
+  for (const auto& [name, node] : table) {
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (const auto* nested = node.as_table()) {
+      check_axis_keys(file, *nested, key, check);
+      continue;
+    }
+    const auto [where, fresh] = check.seen.emplace(key, &node);
+    if (!fresh) {
+      // Name the later of the two lines (toml++ tables are sorted by key, not by line).
+      const toml::node* first = where->second;
+      const toml::node* second = &node;
+      if (second->source().begin.line < first->source().begin.line) std::swap(first, second);
+      throw ConfigError(fmt::format(
+          "{}: axis '{}' is given twice (also at {}: a quoted \"{}\" and a dotted {} name the "
+          "same key)",
+          origin_of(file, *second), quote_input(key), origin_of(file, *first), quote_input(key),
+          quote_input(key)));
+    }
+    if (const auto* list = node.as_array()) check.cells *= static_cast<double>(list->size());
+  }
+}
+
 std::vector<SweepAxis> parse_axes(std::string_view file, const toml::node& node) {
   const auto* table = node.as_table();
   if (!table)
     throw ConfigError(
         fmt::format("{}: 'sweep.axes' must be a table of key = [values]", origin_of(file, node)));
+  AxisKeyCheck check;
+  check_axis_keys(file, *table, "", check);
+  if (check.cells > static_cast<double>(kMaxSweepRuns))
+    throw ConfigError(fmt::format("{}: the axes make {:.0f} cells, more runs than the limit of {}",
+                                  quote_input(file), check.cells, kMaxSweepRuns));
   std::vector<std::pair<toml::source_position, SweepAxis>> found;
   collect_axes(file, *table, "", found);
   // toml++ tables are sorted by key; the file order decides which axis is outermost.
@@ -153,6 +192,8 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
       const auto* text = value.as_string();
       if (!text || text->get().empty())
         throw ConfigError(fmt::format("{}: key 'sweep.name': expected a non-empty string", origin));
+      if (auto problem = name_problem(text->get()))
+        throw ConfigError(fmt::format("{}: key 'sweep.name': {}", origin, *problem));
       spec.name = text->get();
     } else if (key == "seed") {
       spec.seed = integer_in(value, origin, "sweep.seed", 0, INT64_MAX);
@@ -162,8 +203,9 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
     } else if (key == "axes") {
       spec.axes = parse_axes(file, value);
     } else {
-      throw ConfigError(fmt::format(
-          "{}: unknown key 'sweep.{}' (expected name, seed, replicates or axes)", origin, key));
+      throw ConfigError(
+          fmt::format("{}: unknown key 'sweep.{}' (expected name, seed, replicates or axes)", origin,
+                      quote_input(key)));
     }
   }
   return have_replicates;
@@ -174,8 +216,8 @@ toml::table parse_toml(std::string_view text, std::string_view file) {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
     const auto& where = e.source().begin;
-    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", file, where.line, where.column,
-                                  e.description()));
+    throw ConfigError(fmt::format("{}:{}:{}: TOML syntax error: {}", quote_input(file), where.line,
+                                  where.column, quote_input(e.description())));
   }
 }
 
@@ -191,7 +233,8 @@ void apply_overrides(SweepSpec& spec, const SweepOverrides& overrides, bool have
     spec.replicates = *overrides.replicates;
   } else if (!have_replicates) {
     throw ConfigError(fmt::format(
-        "{}: [sweep] has no 'replicates' (runs per cell, e.g. replicates = 50)", spec.file_path));
+        "{}: [sweep] has no 'replicates' (runs per cell, e.g. replicates = 50)",
+        quote_input(spec.file_path)));
   }
 }
 
@@ -199,7 +242,8 @@ void check_matrix_size(const SweepSpec& spec) {
   double runs = static_cast<double>(spec.replicates);
   for (const auto& axis : spec.axes) runs *= static_cast<double>(axis.values.size());
   if (runs > static_cast<double>(kMaxSweepRuns))
-    throw ConfigError(fmt::format("{}: the run matrix has {:.0f} runs (limit {})", spec.file_path,
+    throw ConfigError(fmt::format("{}: the run matrix has {:.0f} runs (limit {})",
+                                  quote_input(spec.file_path),
                                   runs, kMaxSweepRuns));
 }
 
@@ -210,13 +254,13 @@ SweepSpec parse_sweep_text(std::string_view text, std::string_view file_path,
   SweepSpec spec;
   spec.file_path = std::string(file_path);
   spec.file_text = std::string(text);
-  spec.name = std::filesystem::path(spec.file_path).stem().string();
+  spec.name = default_name(spec.file_path);
   const toml::table root = parse_toml(text, file_path);
   const toml::node* sweep = root.get("sweep");
   if (!sweep)
     throw ConfigError(
         fmt::format("{}: no [sweep] table (a sweep file needs [sweep] replicates and [sweep.axes])",
-                    file_path));
+                    quote_input(file_path)));
   bool have_replicates = apply_sweep_table(spec, file_path, *sweep);
   for (const auto& [section, node] : root)
     if (section.str() != "sweep") apply_base_section(spec.base, file_path, section.str(), node);
@@ -227,11 +271,7 @@ SweepSpec parse_sweep_text(std::string_view text, std::string_view file_path,
 }
 
 SweepSpec load_sweep_file(const std::string& path, const SweepOverrides& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open sweep file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep_text(text.str(), path, overrides);
+  return parse_sweep_text(read_input_file(path, "sweep file"), path, overrides);
 }
 
 }  // namespace sf

@@ -39,6 +39,20 @@ FramePlan plan_frames(const SimConfig& config, const FramesOptions& options) {
   plan.ticks.erase(std::unique(plan.ticks.begin(), plan.ticks.end()), plan.ticks.end());
   plan.every_ticks = options.every_ticks;
   for (std::int64_t tick : plan.ticks) plan.every_ticks = std::gcd(plan.every_ticks, tick);
+  // The whole recording (up to the last frame) is held in memory: refuse one that cannot fit.
+  const auto max_ticks = static_cast<std::int64_t>(config.run.max_time_s * tps);
+  const std::int64_t samples = recording_samples(
+      std::min(plan.ticks.empty() ? 0 : plan.ticks.back() + 1, max_ticks), plan.every_ticks);
+  const double bytes = estimated_recording_memory_bytes(config.swarm.robots, samples);
+  if (bytes > kMaxRecordingMemoryBytes)
+    throw std::invalid_argument(
+        "--at: recording " + std::to_string(samples) + " samples (one every " +
+        std::to_string(plan.every_ticks) + " ticks, the common divisor of the frame ticks) of " +
+        std::to_string(config.swarm.robots) + " robots would need about " +
+        std::to_string(static_cast<long long>(bytes / 1e6)) +
+        " MB of memory, more than the limit of " +
+        std::to_string(static_cast<long long>(kMaxRecordingMemoryBytes / 1e6)) +
+        " MB; choose frame times on a coarser grid or fewer robots");
   return plan;
 }
 

@@ -7,6 +7,15 @@
 
 namespace sf {
 
+std::int64_t recording_samples(std::int64_t ticks, std::int64_t every_ticks) {
+  return std::max<std::int64_t>(ticks, 0) / std::max<std::int64_t>(every_ticks, 1) + 2;
+}
+
+double estimated_recording_memory_bytes(std::int64_t robots, std::int64_t samples) {
+  return static_cast<double>(samples) *
+         (static_cast<double>(robots) * kRecordingBytesPerRobotSample + kRecordingBytesPerSample);
+}
+
 Recorder::Recorder(std::int64_t sample_every_ticks) {
   if (sample_every_ticks < 1)
     throw std::invalid_argument("replay sampling interval must be >= 1 tick");

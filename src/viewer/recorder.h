@@ -18,6 +18,19 @@ namespace sf {
 /// Default sampling interval: 8 ticks = 0.5 s at 16 ticks per second.
 inline constexpr std::int64_t kDefaultReplayEveryTicks = 8;
 
+/// Memory a recording takes while a command holds it, per robot and sample, and per sample,
+/// including the replay page built from it (base64 and the HTML copies): measured peaks are
+/// about 45 B per robot and sample (16 to 1000 robots, every 1 to 8 ticks).
+inline constexpr double kRecordingBytesPerRobotSample = 64.0;
+inline constexpr double kRecordingBytesPerSample = 64.0;
+/// The most memory a recording may take (a run's own memory comes on top for `run --replay`).
+inline constexpr double kMaxRecordingMemoryBytes = 2.0 * 1024 * 1024 * 1024;
+
+/// Samples a recorder taking one every `every_ticks` stores for a run of `ticks` ticks.
+std::int64_t recording_samples(std::int64_t ticks, std::int64_t every_ticks);
+/// Upper estimate of a recording's memory (see kRecordingBytesPerRobotSample).
+double estimated_recording_memory_bytes(std::int64_t robots, std::int64_t samples);
+
 class Recorder {
  public:
   explicit Recorder(std::int64_t sample_every_ticks = kDefaultReplayEveryTicks);

@@ -1,5 +1,7 @@
 #include "viewer/style.h"
 
+#include "viewer/time_spec.h"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -33,7 +35,8 @@ void hide_layers(LayerSet& layers, std::string_view list) {
     if (!found) {
       std::string valid;
       for (const LayerInfo& l : kLayers) valid += (valid.empty() ? "" : ", ") + std::string(l.key);
-      throw std::invalid_argument(fmt::format("unknown layer '{}' (layers: {})", key, valid));
+      throw std::invalid_argument(
+          fmt::format("unknown layer '{}' (layers: {})", printable_input(key), valid));
     }
     if (comma == std::string_view::npos) break;
     list.remove_prefix(comma + 1);

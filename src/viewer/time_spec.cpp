@@ -21,10 +21,17 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-/// The spec as printable text: control characters as \xHH, so the message stays one line.
-std::string printable(std::string_view spec) {
+[[noreturn]] void fail(std::string_view spec) {
+  throw TimeSpecError("bad time '" + printable_input(spec) +
+                      "': expected a number with a unit, e.g. 90s, 0.25m, 2.75min or 1h");
+}
+
+}  // namespace
+
+std::string printable_input(std::string_view text) {
+  constexpr std::size_t kMaxBytes = 200;  // as experiment/config.h kMaxQuotedChars
   std::string out;
-  for (const char c : spec) {
+  for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte >= 0x20 && byte != 0x7f) {
       out += c;
@@ -33,16 +40,13 @@ std::string printable(std::string_view spec) {
       std::snprintf(hex.data(), hex.size(), "\\x%02x", byte);
       out += hex.data();
     }
+    if (out.size() > kMaxBytes) break;
   }
-  return out;
+  if (out.size() <= kMaxBytes) return out;
+  std::size_t end = kMaxBytes - 3;
+  while (end > 0 && (static_cast<unsigned char>(out[end]) & 0xC0) == 0x80) --end;
+  return out.substr(0, end) + "...";
 }
-
-[[noreturn]] void fail(std::string_view spec) {
-  throw TimeSpecError("bad time '" + printable(spec) +
-                      "': expected a number with a unit, e.g. 90s, 0.25m, 2.75min or 1h");
-}
-
-}  // namespace
 
 double parse_time_spec_s(std::string_view raw) {
   const std::string_view spec = trim(raw);

@@ -20,4 +20,8 @@ std::vector<double> parse_time_list_s(std::string_view list);
 /// File stem of a frame at `time_s`: "frame_000975.00s" (sorts by time).
 std::string frame_file_stem(double time_s);
 
+/// User input as an error quotes it: control characters as \xHH (one line), at most 200
+/// bytes (the last three "...").
+std::string printable_input(std::string_view text);
+
 }  // namespace sf
