@@ -33,7 +33,7 @@ foreach(script ${cli_tests})
   set_tests_properties(cli.${stem} PROPERTIES TIMEOUT 600 LABELS cli)
 endforeach()
 # The robustness tests also run against the ASan+UBSan binary (make test-asan).
-foreach(stem bad_inputs crash_safety)
+foreach(stem bad_inputs crash_safety concurrency outputs)
   if(TEST cli.${stem})
     set_tests_properties(cli.${stem} PROPERTIES LABELS "cli;robustness")
   endif()

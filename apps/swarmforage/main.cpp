@@ -14,8 +14,8 @@
 #include "experiment/config.h"
 #include "experiment/evolve_command.h"
 #include "experiment/export_command.h"
-#include "experiment/file_io.h"
 #include "experiment/fidelity_bench.h"
+#include "experiment/file_io.h"
 #include "experiment/report_command.h"
 #include "experiment/run_command.h"
 #include "experiment/sweep_command.h"
@@ -145,9 +145,7 @@ void add_frames_command(CLI::App& app, sf::ConfigSource& source, sf::FramesOptio
 void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
   CLI::App* command =
       app.add_subcommand("sweep", "run a sweep file into a result store (resumable)");
-  command->add_option("file", sweep.file, "sweep file (TOML)")
-      ->required()
-      ->check(existing_file());
+  command->add_option("file", sweep.file, "sweep file (TOML)")->required()->check(existing_file());
   command->add_option("--db", sweep.db, "result store (SQLite), created if missing")
       ->required()
       ->check(path_given());

@@ -44,12 +44,10 @@ ArpcPoints arpc_points(const SimConfig& c) {
   const double rate = std::min(1.0 / period_s, c.motion.forward_speed_mps / settings.alpha_m);
   const auto robots = static_cast<double>(c.swarm.robots);
   a.per_robot = c.run.max_time_s * rate;
-  a.memory = settings.bounded_memory
-                 ? std::min(static_cast<double>(settings.lambda), a.per_robot)
-                 : a.per_robot;  // unbounded: a trip may last the whole run
+  a.memory = settings.bounded_memory ? std::min(static_cast<double>(settings.lambda), a.per_robot)
+                                     : a.per_robot;  // unbounded: a trip may last the whole run
   a.at_nest = robots * a.per_robot;
-  const double updates =
-      c.run.max_time_s * tps / static_cast<double>(settings.update_period_ticks);
+  const double updates = c.run.max_time_s * tps / static_cast<double>(settings.update_period_ticks);
   a.extra_work = robots * a.per_robot * a.memory / kScanStepsPerRobotTick +
                  updates * a.at_nest / 2.0 / kMapStepsPerRobotTick;
   if (settings.bounded_memory)  // the ring buffers are reserved in full

@@ -54,11 +54,10 @@ void check_targets(const EvolveOptions& options) {
   check_distinct_paths({{"the evolve file", options.file}}, {}, {{"--db", options.db}});
   std::error_code error;
   if (std::filesystem::is_regular_file(options.db, error) &&
-      std::filesystem::file_size(options.db, error) > 0 && !error &&
-      !has_sqlite_header(options.db))
-    throw ConfigError(fmt::format(
-        "{}: not an SQLite database; refusing to write into it (choose another --db)",
-        quote_input(options.db)));
+      std::filesystem::file_size(options.db, error) > 0 && !error && !has_sqlite_header(options.db))
+    throw ConfigError(
+        fmt::format("{}: not an SQLite database; refusing to write into it (choose another --db)",
+                    quote_input(options.db)));
 }
 
 PreparedEvolution prepare(const EvolveOptions& options) {

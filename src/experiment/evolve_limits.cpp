@@ -55,9 +55,9 @@ void check_evolve_limits(const EvolveSpec& spec) {
       "{}: the evolution's {} runs ({} generations x {} genomes x {} trials) need {:.3g} "
       "robot-ticks (robots x ticks at run.max_time_s{}), more than the {:.3g} limit; lower the "
       "generations, the population, the trials or the run size",
-      quote_input(spec.file_path), spec.generations * spec.population * spec.trials, spec.generations,
-      spec.population, spec.trials, total, genes.empty() ? "" : ", genes " + genes,
-      kMaxRobotTicksPerSweep));
+      quote_input(spec.file_path), spec.generations * spec.population * spec.trials,
+      spec.generations, spec.population, spec.trials, total,
+      genes.empty() ? "" : ", genes " + genes, kMaxRobotTicksPerSweep));
 }
 
 }  // namespace sf

@@ -260,14 +260,15 @@ void apply_overrides(EvolveSpec& spec, const EvolveOverrides& o) {
 /// the limits on the largest genome and on the whole evolution.
 void check_spec(const EvolveSpec& spec) {
   if (spec.genes.empty())
-    throw ConfigError(
-        fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)", quote_input(spec.file_path)));
+    throw ConfigError(fmt::format("{}: [evolve] has no genes (add [[evolve.genes]] tables)",
+                                  quote_input(spec.file_path)));
   if (spec.elites >= spec.population)
     throw ConfigError(fmt::format("{}: evolve.elites = {} must be below the population ({})",
                                   quote_input(spec.file_path), spec.elites, spec.population));
   if (spec.tournament_size > spec.population)
     throw ConfigError(fmt::format("{}: evolve.tournament_size = {} exceeds the population ({})",
-                                  quote_input(spec.file_path), spec.tournament_size, spec.population));
+                                  quote_input(spec.file_path), spec.tournament_size,
+                                  spec.population));
   validate_config(spec.base, quote_input(spec.file_path));
   for (const auto& gene : spec.genes)
     for (const double value : {gene.min, gene.max}) {
@@ -300,8 +301,9 @@ EvolveSpec parse_evolve_text(std::string_view text, std::string_view file_path,
   const toml::table root = parse_toml(text, file_path);
   const toml::node* evolve = root.get("evolve");
   if (!evolve || !evolve->is_table())
-    throw ConfigError(fmt::format(
-        "{}: no [evolve] table (an evolve file needs [evolve] and [[evolve.genes]])", quote_input(file_path)));
+    throw ConfigError(
+        fmt::format("{}: no [evolve] table (an evolve file needs [evolve] and [[evolve.genes]])",
+                    quote_input(file_path)));
   for (const auto& [name, value] : *evolve->as_table())
     apply_evolve_key(spec, name.str(), value, file_path);
   for (const auto& [section, node] : root)

@@ -200,11 +200,11 @@ StoredEvolution EvolveStore::join_or_add_evolution(const EvolveSpec& spec, bool 
   for (const auto& evolution : stored)
     if (evolution.evolve_hash == hash) return evolution;
   if (!stored.empty() && !force_new)
-    throw ConfigError(fmt::format(
-        "{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
-        "--force-new-evolution to add it to this store, or another --db file",
-        quote_input(path()), quote_input(stored.back().name), quote_input(stored.back().evolve_hash),
-        quote_input(spec.name), hash));
+    throw ConfigError(
+        fmt::format("{}: holds evolution '{}' (hash {}), not this evolution '{}' (hash {}); use "
+                    "--force-new-evolution to add it to this store, or another --db file",
+                    quote_input(path()), quote_input(stored.back().name),
+                    quote_input(stored.back().evolve_hash), quote_input(spec.name), hash));
   const StoredEvolution added = add_evolution(spec);
   transaction.commit();
   return added;
@@ -297,15 +297,16 @@ std::optional<GenerationRecord> EvolveStore::last_generation(std::int64_t evolut
     record.genomes.push_back(*genes);
   }
   if (static_cast<std::int64_t>(record.genomes.size()) != spec.population)
-    throw damaged(fmt::format("{} genomes are stored, the population is {}",
-                              record.genomes.size(), spec.population));
+    throw damaged(fmt::format("{} genomes are stored, the population is {}", record.genomes.size(),
+                              spec.population));
   return record;
 }
 
 bool EvolveStore::claim_evolution(std::int64_t evolution_id, std::string& owner) {
   SqliteDb& db = impl_->db;
   SqliteTransaction transaction(db);
-  SqliteStatement query(db, "SELECT owner, heartbeat_s FROM evolution_claims WHERE evolution_id = ?");
+  SqliteStatement query(db,
+                        "SELECT owner, heartbeat_s FROM evolution_claims WHERE evolution_id = ?");
   query.bind(1, evolution_id);
   const double now = claim_clock_s();
   if (query.step()) {

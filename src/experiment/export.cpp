@@ -58,8 +58,8 @@ SqliteDb open_store_read_only(const std::string& db_path) {
   if (status.type() == fs::file_type::not_found)
     throw StoreError(fmt::format("{}: no such store file", quote_input(db_path)));
   if (!fs::is_regular_file(status))
-    throw StoreError(fmt::format("{}: not a regular file; a store is an SQLite file",
-                                 quote_input(db_path)));
+    throw StoreError(
+        fmt::format("{}: not a regular file; a store is an SQLite file", quote_input(db_path)));
   if (!has_sqlite_header(db_path))
     throw StoreError(fmt::format("{}: not an SQLite database", quote_input(db_path)));
   return SqliteDb(db_path, SqliteDb::Mode::kQueryOnly);

@@ -26,8 +26,8 @@ void check_store_file(const std::string& db_path);
 /// The files export_store_csv writes: `dir`/<table>.csv.
 std::vector<std::string> export_file_names(const std::string& dir);
 
-/// Exports every table to `dir`/<table>.csv (dir is created), read in one transaction. Checks the store first and
-/// writes each file under a temporary name, renamed once all tables are written.
+/// Exports every table to `dir`/<table>.csv (dir is created), read in one transaction. Checks the
+/// store first and writes each file under a temporary name, renamed once all tables are written.
 /// Returns the row count of the runs table.
 std::int64_t export_store_csv(const std::string& db_path, const std::string& dir);
 

@@ -35,11 +35,26 @@ std::string kind_of(const struct stat& st) {
   return "not a regular file";
 }
 
-/// The names of standard output and standard error ("-" and the /dev and /proc spellings).
-int standard_stream(const std::string& path) {
+int stream_named(const std::string& path) {
   if (path == "-" || path == "/dev/stdout" || path == "/dev/fd/1" || path == "/proc/self/fd/1")
     return 1;
   if (path == "/dev/stderr" || path == "/dev/fd/2" || path == "/proc/self/fd/2") return 2;
+  return 0;
+}
+
+/// 1 for standard output, 2 for standard error ("-", their /dev and /proc names, or a link
+/// to one of those), else 0.
+int standard_stream(const std::string& path) {
+  if (const int stream = stream_named(path)) return stream;
+  std::error_code ec;
+  fs::path p(path);
+  for (int i = 0; i < kMaxLinks; ++i) {
+    if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) return 0;
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) return 0;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+    if (const int stream = stream_named(p.lexically_normal().string())) return stream;
+  }
   return 0;
 }
 
@@ -75,16 +90,21 @@ void require_writable_parent(std::string_view flag, const std::string& path, con
   const std::string prefix = flag.empty() ? shown(path) : fmt::format("{} {}", flag, shown(path));
   const std::string dir_text = dir.empty() ? "." : dir.string();
   const auto st = stat_of(dir_text);
-  if (!st)
-    throw ConfigError(fmt::format("{}: no directory {}", prefix, parent_shown(path)));
+  if (!st) throw ConfigError(fmt::format("{}: no directory {}", prefix, parent_shown(path)));
   if (!S_ISDIR(st->st_mode))
     throw ConfigError(fmt::format("{}: {} is not a directory", prefix, parent_shown(path)));
-  if (access(dir_text.c_str(), W_OK | X_OK) != 0)
+  if (access(dir_text.c_str(), W_OK | X_OK) != 0) {
+    std::error_code ec;
+    const bool link = fs::is_symlink(fs::symlink_status(path, ec));  // then name the target's
     throw ConfigError(fmt::format("{}: the directory {} is not writable ({}){}", prefix,
-                                  shown(dir_text), std::strerror(errno), purpose));
+                                  link ? shown(dir_text) : parent_shown(path), std::strerror(errno),
+                                  purpose));
+  }
 }
 
 }  // namespace
+
+bool is_standard_output(const std::string& path) { return standard_stream(path) == 1; }
 
 std::string read_input_file(const std::string& path, std::string_view what) {
   if (path.empty()) throw ConfigError(fmt::format("cannot open {}: empty file name", what));
@@ -93,12 +113,12 @@ std::string read_input_file(const std::string& path, std::string_view what) {
     throw ConfigError(
         fmt::format("{}: cannot open {}: {}", shown(path), what, std::strerror(errno)));
   if (!S_ISREG(st->st_mode))
-    throw ConfigError(fmt::format("{}: cannot open {}: {}, not a regular file", shown(path), what,
-                                  kind_of(*st)));
+    throw ConfigError(
+        fmt::format("{}: cannot open {}: {}, not a regular file", shown(path), what, kind_of(*st)));
   const auto limit_error = [&](std::uintmax_t size) {
-    return ConfigError(
-        fmt::format("{}: the {} is {}{} bytes, more than the {} byte (1 MiB) limit", shown(path),
-                    what, size > kMaxInputFileBytes ? "" : "over ", size, kMaxInputFileBytes));
+    return ConfigError(fmt::format("{}: the {} is {}{} bytes, more than the {} byte (1 MiB) limit",
+                                   shown(path), what, size > kMaxInputFileBytes ? "" : "over ",
+                                   size, kMaxInputFileBytes));
   };
   if (static_cast<std::uintmax_t>(st->st_size) > kMaxInputFileBytes)
     throw limit_error(static_cast<std::uintmax_t>(st->st_size));
@@ -110,8 +130,7 @@ std::string read_input_file(const std::string& path, std::string_view what) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (text.size() > kMaxInputFileBytes) throw limit_error(text.size());  // grew meanwhile
-  if (in.bad())
-    throw ConfigError(fmt::format("{}: cannot read {}", shown(path), what));
+  if (in.bad()) throw ConfigError(fmt::format("{}: cannot read {}", shown(path), what));
   return text;
 }
 
@@ -144,8 +163,7 @@ void check_distinct_paths(const std::vector<NamedPath>& inputs,
   for (const auto& store : stores) {
     taken.push_back(store);
     for (const char* suffix : {"-wal", "-shm", "-journal"})
-      taken.push_back({fmt::format("the {} file of {}", suffix, store.what),
-                       store.path + suffix});
+      taken.push_back({fmt::format("the {} file of {}", suffix, store.what), store.path + suffix});
   }
   std::vector<NamedPath> earlier;  // the outputs before this one
   for (const auto& output : outputs) {
@@ -175,7 +193,8 @@ void check_output_file(std::string_view flag, const std::string& path, bool allo
   const std::string prefix = fmt::format("{} {}", flag, shown(path));
   if (standard_stream(path) != 0) {
     if (allow_stdout && standard_stream(path) == 1) return;
-    throw ConfigError(fmt::format("{}: {} needs a file name (it cannot write to standard output here)", prefix, flag));
+    throw ConfigError(fmt::format(
+        "{}: {} needs a file name (it cannot write to standard output here)", prefix, flag));
   }
   if (const auto st = stat_of(path)) {
     if (S_ISDIR(st->st_mode))
@@ -189,9 +208,10 @@ void check_output_file(std::string_view flag, const std::string& path, bool allo
       throw ConfigError(
           fmt::format("{}: {}, not a regular file; {} needs a file", prefix, kind_of(*st), flag));
     if (access(path.c_str(), W_OK) != 0)
-      throw ConfigError(fmt::format("{}: exists and cannot be written ({}); make it writable or "
-                                    "choose another file",
-                                    prefix, std::strerror(errno)));
+      throw ConfigError(
+          fmt::format("{}: exists and cannot be written ({}); make it writable or "
+                      "choose another file",
+                      prefix, std::strerror(errno)));
     require_writable_parent(flag, path, resolved_path(path).parent_path(),
                             ", needed for the temporary file");
     return;
@@ -243,8 +263,8 @@ void check_store_target(const std::string& path) {
     if (S_ISDIR(st->st_mode))
       throw ConfigError(fmt::format("{}: is a directory; --db needs a store file", name));
     if (!S_ISREG(st->st_mode))
-      throw ConfigError(fmt::format("{}: {}, not a regular file; --db needs a store file", name,
-                                    kind_of(*st)));
+      throw ConfigError(
+          fmt::format("{}: {}, not a regular file; --db needs a store file", name, kind_of(*st)));
     if (access(path.c_str(), R_OK | W_OK) != 0)
       throw ConfigError(
           fmt::format("{}: the store is read-only ({}); make it writable or choose another --db",
@@ -263,9 +283,10 @@ void check_store_target(const std::string& path) {
     throw ConfigError(
         fmt::format("{}: cannot create the store: no directory {}", name, parent_shown(path)));
   if (access(parent.c_str(), W_OK | X_OK) != 0)
-    throw ConfigError(fmt::format("{}: cannot create the store: the directory {} is not writable "
-                                  "({})",
-                                  name, parent_shown(path), std::strerror(errno)));
+    throw ConfigError(
+        fmt::format("{}: cannot create the store: the directory {} is not writable "
+                    "({})",
+                    name, parent_shown(path), std::strerror(errno)));
 }
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {

@@ -35,6 +35,9 @@ std::filesystem::path resolved_path(const std::string& path);
 /// resolved paths.
 bool same_file(const std::string& a, const std::string& b);
 
+/// True for "-", /dev/stdout (and its /dev/fd, /proc spellings) and links to them.
+bool is_standard_output(const std::string& path);
+
 /// A path with what it is, for messages: {"--events", "out.csv"}, {"the experiment file", ...}.
 struct NamedPath {
   std::string what;
@@ -77,9 +80,9 @@ class OutputFile {
   void commit();
 
  private:
-  std::string path_;         ///< as given (for messages)
-  std::string target_;       ///< resolved destination
-  std::string temporary_;    ///< empty when written directly
+  std::string path_;       ///< as given (for messages)
+  std::string target_;     ///< resolved destination
+  std::string temporary_;  ///< empty when written directly
   std::ofstream file_;
   std::ostream* out_ = nullptr;
   bool committed_ = false;

@@ -49,7 +49,7 @@ class ForwardSignals {
   ForwardSignals& operator=(const ForwardSignals&) = delete;
 
  private:
-  struct sigaction old_[std::size(kStopSignals)] {};
+  struct sigaction old_[std::size(kStopSignals)]{};
 };
 
 /// The child's temporary folder (output_dir.py: ".NAME.report-PID-N" beside the output
@@ -99,7 +99,10 @@ int run_report_command(const ReportOptions& options) {
     // The child ends if this process dies (kill -9), instead of running on unattended.
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(1);
-    for (const int number : kStopSignals) signal(number, SIG_DFL);
+    // Ignored until the analysis installs its own handlers (an ignored signal stays ignored
+    // across exec, so Python's start-up cannot die with a traceback); the parent repeats a
+    // stop signal until the child ends.
+    for (const int number : kStopSignals) signal(number, SIG_IGN);
     setenv("PYTHONPATH", options.analysis_dir.c_str(), 1);
     setenv("MPLBACKEND", "Agg", 1);
     execv(argv[0], argv.data());
@@ -107,13 +110,18 @@ int run_report_command(const ReportOptions& options) {
     _exit(2);
   }
   g_child.store(child);
-  if (const int early = g_signal.load()) kill(child, early);  // arrived before g_child was set
   int status = 0;
-  while (waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) {
+  for (int polls = 0;; ++polls) {
+    const pid_t done = waitpid(child, &status, WNOHANG);
+    if (done == child) break;
+    if (done < 0 && errno != EINTR) {
       g_child.store(0);
       return 1;
     }
+    // A stop signal is passed on again every 0.2 s: the child ignores it until its handlers
+    // are in place, and ignores repeats once it is cleaning up.
+    if (const int number = g_signal.load(); number != 0 && polls % 4 == 0) kill(child, number);
+    usleep(50'000);
   }
   g_child.store(0);
   if (WIFEXITED(status)) return WEXITSTATUS(status);

@@ -14,7 +14,10 @@ struct ReportOptions {
   std::string python = "/usr/bin/python3";
 };
 
-/// Exit status of the analysis: 0 written, 2 bad input (nothing written), 1 internal error.
+/// Exit status of the analysis: 0 written, 2 bad input (nothing written), 128 + the signal
+/// when SIGINT, SIGTERM or SIGHUP stopped it (passed on to the Python child, which leaves the
+/// output folder as it was; the command waits for it), 1 internal error. The child gets
+/// SIGTERM if the command dies.
 int run_report_command(const ReportOptions& options);
 
 }  // namespace sf

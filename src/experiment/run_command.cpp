@@ -49,10 +49,10 @@ void check_outputs(const RunOptions& o, const SimConfig& config) {
   if (!o.source.file.empty()) inputs.push_back({"the experiment file", o.source.file});
   check_distinct_paths(inputs, {}, outputs);
   for (const auto& output : outputs)
-    if (o.json && output.path == "-")
-      throw ConfigError(fmt::format(
-          "{} -: standard output already carries --json; give {} a file name", output.what,
-          output.what));
+    if (o.json && is_standard_output(output.path))
+      throw ConfigError(
+          fmt::format("{} {}: standard output already carries --json; give {} a file name",
+                      output.what, quote_input(output.path), output.what));
   if (!o.replay_html) return;
   const auto ticks = static_cast<std::int64_t>(config.run.max_time_s *
                                                static_cast<double>(config.run.ticks_per_second));
@@ -124,7 +124,8 @@ int run_command(const RunOptions& options) {
                       build_replay_html(recorder->bytes(), replay_title(config)));
   }
   // Standard output carries an output file ("-") instead of the summary.
-  const bool stdout_taken = options.events_csv == "-" || options.replay_html == "-";
+  const bool stdout_taken = (options.events_csv && is_standard_output(*options.events_csv)) ||
+                            (options.replay_html && is_standard_output(*options.replay_html));
   if (options.json) {
     fmt::print("{}", run_result_json(config, result));
   } else if (!options.quiet && !stdout_taken) {

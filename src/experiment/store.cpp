@@ -354,9 +354,10 @@ void ResultStore::check_sweep(const StoredSweep& sweep, const SweepSpec& spec) {
   while (rows.step()) {
     const std::int64_t id = rows.column_int64(0);
     if (rows.column_text(1) != "integer" || rows.column_text(2) != "integer")
-      throw damaged(fmt::format("sweep id {} has a total_runs or first_run_id that is not an "
-                                "integer",
-                                id));
+      throw damaged(
+          fmt::format("sweep id {} has a total_runs or first_run_id that is not an "
+                      "integer",
+                      id));
     const std::int64_t total = rows.column_int64(3), first = rows.column_int64(4);
     if (total < 1 || total > kMaxSweepRuns || first < 1 || first > (std::int64_t{1} << 60))
       throw damaged(fmt::format("sweep id {} claims {} runs from run id {}", id, total, first));
@@ -430,8 +431,8 @@ std::vector<std::int64_t> ResultStore::claim_runs(const StoredSweep& sweep,
     claim.bind(2, index);
     if (claim.step()) {
       const std::string owner = claim.column_text(0);
-      const bool taken = owner != claim_owner() &&
-                         claim_owner_alive(owner, claim.column_double(1), now);
+      const bool taken =
+          owner != claim_owner() && claim_owner_alive(owner, claim.column_double(1), now);
       claim.reset();
       if (taken) {
         busy.push_back(index);

@@ -62,9 +62,9 @@ Owner parse_owner(const std::string& text) {
 }  // namespace
 
 const std::string& claim_owner() {
-  static const std::string owner = fmt::format("{} {} {} {}", host_name(), pid_namespace(),
-                                               static_cast<long>(getpid()),
-                                               start_time(static_cast<long>(getpid())));
+  static const std::string owner =
+      fmt::format("{} {} {} {}", host_name(), pid_namespace(), static_cast<long>(getpid()),
+                  start_time(static_cast<long>(getpid())));
   return owner;
 }
 
@@ -85,8 +85,7 @@ std::string describe_claim_owner(const std::string& text) {
 }
 
 double claim_clock_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace sf

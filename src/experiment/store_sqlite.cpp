@@ -122,7 +122,8 @@ void SqliteTransaction::commit() {
 }
 
 void set_wal_mode(SqliteDb& db) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeout_ms);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(kBusyTimeout_ms);
   for (;;) {
     sqlite3_stmt* statement = nullptr;
     int rc = sqlite3_prepare_v2(db.handle(), "PRAGMA journal_mode = WAL", -1, &statement, nullptr);
@@ -139,8 +140,8 @@ void set_wal_mode(SqliteDb& db) {
     if (rc == SQLITE_ROW && mode == "wal") return;
     const int primary = rc & 0xff;
     if (primary == SQLITE_NOTADB)
-      throw StoreError(fmt::format("{}: not an SQLite database (or unreadable)",
-                                   quote_input(db.path())));
+      throw StoreError(
+          fmt::format("{}: not an SQLite database (or unreadable)", quote_input(db.path())));
     const bool retry = primary == SQLITE_BUSY || primary == SQLITE_LOCKED || rc == SQLITE_ROW;
     if (!retry || std::chrono::steady_clock::now() > deadline)
       throw StoreError(fmt::format(

@@ -70,9 +70,9 @@ void validate_sweep_cells(const SweepSpec& spec) {
   for (std::int64_t cell = 0; cell < spec.cell_count(); ++cell) {
     const std::string file = quote_input(spec.file_path);
     const std::string origin =
-        spec.axes.empty() ? file
-                          : fmt::format("{}: cell {} ({})", file, cell,
-                                        quote_input(describe_cell(spec, cell)));
+        spec.axes.empty()
+            ? file
+            : fmt::format("{}: cell {} ({})", file, cell, quote_input(describe_cell(spec, cell)));
     const SimConfig config = sweep_run(spec, cell * spec.replicates).config;
     validate_config(config, origin);
     sweep_robot_ticks += estimated_run_work(config) * static_cast<double>(spec.replicates);

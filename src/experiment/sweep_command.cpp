@@ -4,11 +4,11 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
-#include <deque>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -19,8 +19,8 @@
 #include "experiment/progress.h"
 #include "experiment/runner.h"
 #include "experiment/stop_signals.h"
-#include "experiment/store_claims.h"
 #include "experiment/store.h"
+#include "experiment/store_claims.h"
 #include "experiment/sweep.h"
 #include "sim/simulation.h"
 
@@ -44,11 +44,10 @@ void check_db_target(const SweepOptions& options) {
   check_distinct_paths({{"the sweep file", options.file}}, {}, {{"--db", options.db}});
   std::error_code error;
   if (std::filesystem::is_regular_file(options.db, error) &&
-      std::filesystem::file_size(options.db, error) > 0 && !error &&
-      !has_sqlite_header(options.db))
-    throw ConfigError(fmt::format(
-        "{}: not an SQLite database; refusing to write into it (choose another --db)",
-        quote_input(options.db)));
+      std::filesystem::file_size(options.db, error) > 0 && !error && !has_sqlite_header(options.db))
+    throw ConfigError(
+        fmt::format("{}: not an SQLite database; refusing to write into it (choose another --db)",
+                    quote_input(options.db)));
 }
 
 std::vector<std::int64_t> pending_runs(std::int64_t total, const std::vector<std::int64_t>& done) {
@@ -67,7 +66,8 @@ PreparedSweep prepare(const SweepOptions& options) {
   if (options.jobs < 0 || options.jobs > kMaxJobs)
     throw ConfigError(
         fmt::format("--jobs {}: expected 0 (all cores) to {} threads", options.jobs, kMaxJobs));
-  if (options.db.empty()) throw ConfigError("--db: expected a store file name, got an empty string");
+  if (options.db.empty())
+    throw ConfigError("--db: expected a store file name, got an empty string");
   PreparedSweep p;
   p.spec = load_sweep_file(options.file, {options.sets, options.replicates});
   validate_sweep_cells(p.spec);
@@ -241,9 +241,9 @@ int execute(PreparedSweep& p, const SweepOptions& options) {
     }
     if (feed.waiting_for() > 0 && !announced_wait && !options.quiet) {
       progress.message(fmt::format(
-          "{}: waiting for {} run(s) that another swarmforage process ({}) is computing in {}",
-          p.spec.name, feed.waiting_for(), describe_claim_owner(feed.other_owner()),
-          quote_input(p.store->path())));
+          "{}: waiting for the last runs, which another swarmforage process ({}) is computing "
+          "in {}",
+          p.spec.name, describe_claim_owner(feed.other_owner()), quote_input(p.store->path())));
       announced_wait = true;
     }
     progress.refresh();

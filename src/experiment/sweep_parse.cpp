@@ -10,7 +10,6 @@
 #include <unordered_map>
 
 #include "experiment/file_io.h"
-
 #include "experiment/sweep.h"
 
 namespace sf {
@@ -204,8 +203,8 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
       spec.axes = parse_axes(file, value);
     } else {
       throw ConfigError(
-          fmt::format("{}: unknown key 'sweep.{}' (expected name, seed, replicates or axes)", origin,
-                      quote_input(key)));
+          fmt::format("{}: unknown key 'sweep.{}' (expected name, seed, replicates or axes)",
+                      origin, quote_input(key)));
     }
   }
   return have_replicates;
@@ -232,9 +231,9 @@ void apply_overrides(SweepSpec& spec, const SweepOverrides& overrides, bool have
                                     *overrides.replicates, kMaxReplicates));
     spec.replicates = *overrides.replicates;
   } else if (!have_replicates) {
-    throw ConfigError(fmt::format(
-        "{}: [sweep] has no 'replicates' (runs per cell, e.g. replicates = 50)",
-        quote_input(spec.file_path)));
+    throw ConfigError(
+        fmt::format("{}: [sweep] has no 'replicates' (runs per cell, e.g. replicates = 50)",
+                    quote_input(spec.file_path)));
   }
 }
 
@@ -243,8 +242,7 @@ void check_matrix_size(const SweepSpec& spec) {
   for (const auto& axis : spec.axes) runs *= static_cast<double>(axis.values.size());
   if (runs > static_cast<double>(kMaxSweepRuns))
     throw ConfigError(fmt::format("{}: the run matrix has {:.0f} runs (limit {})",
-                                  quote_input(spec.file_path),
-                                  runs, kMaxSweepRuns));
+                                  quote_input(spec.file_path), runs, kMaxSweepRuns));
 }
 
 }  // namespace

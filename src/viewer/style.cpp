@@ -1,10 +1,10 @@
 #include "viewer/style.h"
 
-#include "viewer/time_spec.h"
-
 #include <fmt/format.h>
 
 #include <stdexcept>
+
+#include "viewer/time_spec.h"
 
 namespace sf {
 namespace {

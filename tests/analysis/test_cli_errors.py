@@ -83,6 +83,49 @@ class CliErrorTest(unittest.TestCase):
         with open(os.path.join(self.out, "report.md"), encoding="utf-8") as handle:
             self.assertIn("sweep exp2 (id 2)", handle.readline())
 
+    def test_damaged_values_name_the_table_column_and_run(self):
+        store = fixture_store.build_fixture_store(os.path.join(self.tmp, "f.sqlite"),
+                                                  fixture_store.default_specs()[:1])
+        db = sqlite3.connect(store)
+        db.execute("UPDATE runs SET completion_s = 'soon' WHERE run_id = (SELECT MIN(run_id) "
+                   "FROM runs)")
+        db.commit()
+        db.close()
+        self.assert_fails_cleanly(support.run_cli("report", store, "--out", self.out),
+                                  "damaged store: runs.completion_s of run")
+
+    def test_no_finished_run_is_a_report_not_a_traceback(self):
+        store = fixture_store.build_fixture_store(os.path.join(self.tmp, "f.sqlite"),
+                                                  fixture_store.default_specs()[:1])
+        db = sqlite3.connect(store)
+        db.execute("DELETE FROM milestones")
+        db.execute("DELETE FROM runs")
+        db.commit()
+        db.close()
+        result = support.run_cli("report", store, "--out", self.out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(self.out, "report.md"), encoding="utf-8") as handle:
+            self.assertIn("no finished runs", handle.read())
+
+    def test_a_folder_with_other_files_is_refused_and_a_report_replaced_whole(self):
+        store = fixture_store.build_fixture_store(os.path.join(self.tmp, "f.sqlite"),
+                                                  fixture_store.default_specs()[:2])
+        self.assertEqual(support.run_cli("report", store, "--out", self.out, "--sweep", "1")
+                         .returncode, 0)
+        first = set(os.listdir(self.out))
+        self.assertEqual(support.run_cli("report", store, "--out", self.out, "--sweep", "2")
+                         .returncode, 0)
+        second = set(os.listdir(self.out))
+        from swarmforage_analysis.output_dir import manifest_of
+        self.assertEqual(manifest_of(self.out) | {".swarmforage-report"}, second)
+        self.assertTrue(first - second, "the two sweeps' reports should differ in files")
+        with open(os.path.join(self.out, "mine.txt"), "w") as handle:
+            handle.write("notes")
+        result = support.run_cli("report", store, "--out", self.out, "--sweep", "1")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("not part of a swarmforage report (e.g. mine.txt)", result.stderr)
+        self.assertEqual(set(os.listdir(self.out)), second | {"mine.txt"})
+
 
 if __name__ == "__main__":
     unittest.main()

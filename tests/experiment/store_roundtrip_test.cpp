@@ -247,7 +247,7 @@ TEST(StoreRoundTrip, SchemaMatchesTheDocument) {
       EXPECT_TRUE(ours.count(column)) << table << "." << column.first << " " << column.second;
     }
   }
-  EXPECT_EQ(table_count, 6);
+  EXPECT_EQ(table_count, 7);  // meta, sweeps, runs, milestones, pickups, deliveries, claims
 }
 
 }  // namespace

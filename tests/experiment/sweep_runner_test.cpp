@@ -59,6 +59,33 @@ TEST(SweepRunner, EveryPendingRunOnceWithItsOwnConfig) {
   EXPECT_EQ(seen, (std::vector<std::int64_t>{0, 4, 5, 9}));
 }
 
+TEST(SweepRunner, AFeedHandsOutRunsAsThreadsFreeUp) {
+  const SweepSpec& spec = tiny_spec();
+  std::vector<std::int64_t> left = all_runs(spec), seen;
+  std::size_t calls = 0, most = 0;
+  const RunFeed feed = [&](std::size_t want, bool& exhausted) {
+    ++calls;
+    most = std::max(most, want);
+    std::vector<std::int64_t> runs;
+    // One run per call, and nothing every other call (as when another process holds them).
+    if (calls % 2 == 0 && !left.empty()) {
+      runs.push_back(left.back());
+      left.pop_back();
+    }
+    exhausted = left.empty();
+    return runs;
+  };
+  RunnerOptions opts = options(2);
+  opts.idle_period = std::chrono::milliseconds(5);
+  const RunnerStats stats =
+      run_fed_runs(spec, feed, opts, [&](FinishedRun&& f) { seen.push_back(f.run.run_index); });
+  EXPECT_EQ(stats.finished, spec.run_count());
+  EXPECT_FALSE(stats.stopped);
+  EXPECT_LE(most, 2u);  // never more than the threads ask for
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, all_runs(spec));
+}
+
 TEST(SweepRunner, OneThreadFinishesInQueueOrder) {
   const SweepSpec& spec = tiny_spec();
   std::vector<std::int64_t> seen;
