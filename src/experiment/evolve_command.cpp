@@ -219,7 +219,7 @@ int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& optio
   const std::int64_t first = p.last ? p.last->stats.generation + 1 : 0;
   if (first >= spec.generations && !options.quiet)
     fmt::print(stderr, "{}: generations 0..{} already done in {}; nothing to run\n", spec.name,
-               first - 1, p.store->path());
+               first - 1, quote_input(p.store->path()));
   else if (!options.quiet)
     fmt::print(stderr,
                "{}: {} genes, population {}, {} trials per genome, fitness = {}; generations "
@@ -232,7 +232,7 @@ int execute(TaskRunner& runner, PreparedEvolution& p, const EvolveOptions& optio
       fmt::print(stderr,
                  "{}: interrupted in generation {}; generations 0..{} are kept in {}: run the "
                  "same command to resume\n",
-                 spec.name, generation, generation - 1, p.store->path());
+                 spec.name, generation, generation - 1, quote_input(p.store->path()));
       return 128 + (StopSignals::signal_number() != 0 ? StopSignals::signal_number() : SIGINT);
     }
   }

@@ -47,6 +47,13 @@ double evolve_robot_ticks(const EvolveSpec& spec) {
 }
 
 void check_evolve_limits(const EvolveSpec& spec) {
+  const double trials = static_cast<double>(spec.population) * static_cast<double>(spec.trials);
+  if (trials > kMaxTrialsPerGeneration)
+    throw ConfigError(fmt::format(
+        "{}: a generation of {} genomes x {} trials has {:.3g} trials, more than the {:.3g} "
+        "one generation may hold; lower the population or the trials",
+        quote_input(spec.file_path), spec.population, spec.trials, trials,
+        kMaxTrialsPerGeneration));
   check_largest_trial(spec);
   const double total = evolve_robot_ticks(spec);
   if (total <= kMaxRobotTicksPerSweep) return;

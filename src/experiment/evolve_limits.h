@@ -10,6 +10,10 @@
 
 namespace sf {
 
+/// Most trials of one generation (population x trials): they are held in memory and stored
+/// as rows together, like the runs of a sweep (kMaxSweepRuns).
+inline constexpr double kMaxTrialsPerGeneration = 1.0e7;
+
 /// The base configuration with each gene at whichever bound makes `measure` larger, and
 /// "'key' = value, ..." for the genes that change it. Robot-ticks and memory grow with each
 /// key on its own, always the same way, so this is the largest over every genome.
@@ -23,8 +27,9 @@ LargestGenome largest_genome(const EvolveSpec& spec, double (*measure)(const Sim
 /// trials: an upper bound on the evolution's work.
 double evolve_robot_ticks(const EvolveSpec& spec);
 
-/// Throws ConfigError ("file: ...", one line) if the largest genome's trial exceeds
-/// kMaxRobotTicksPerRun or kMaxRunMemoryBytes, or the evolution kMaxRobotTicksPerSweep.
+/// Throws ConfigError ("file: ...", one line) if a generation has more than
+/// kMaxTrialsPerGeneration trials, the largest genome's trial exceeds kMaxRobotTicksPerRun or
+/// kMaxRunMemoryBytes, or the evolution kMaxRobotTicksPerSweep.
 /// Each gene alone at each bound is checked with validate_config by the parser.
 void check_evolve_limits(const EvolveSpec& spec);
 

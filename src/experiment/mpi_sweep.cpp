@@ -85,7 +85,7 @@ class FarmSweepRunner {
                          const std::function<void()>& on_idle) {
     if (!options_.quiet)
       fmt::print(stderr, "{}: MPI: {}; rank 0 writes {}\n", spec.name, farm_.describe(),
-                 options_.db);
+                 quote_input(options_.db));
     const SweepJob job{spec.file_path, spec.file_text, options_.sets, options_.replicates,
                        sweep_hash(spec)};
     RoundCallbacks callbacks;

@@ -308,7 +308,7 @@ StoredSweep ResultStore::insert_sweep(const SweepRecord& r) {
   const std::int64_t id = sqlite3_last_insert_rowid(impl_->db.handle());
   for (auto& sweep : sweeps())
     if (sweep.sweep_id == id) return sweep;
-  throw StoreError(fmt::format("{}: the new sweep row vanished", path()));
+  throw StoreError(fmt::format("{}: the new sweep row vanished", quote_input(path())));
 }
 
 StoredSweep ResultStore::join_or_add_sweep(const SweepRecord& record, bool force_new) {

@@ -63,8 +63,12 @@ TEST(EvolveLimits, TotalWorkOverTheSweepLimitIsRefused) {
 TEST(EvolveLimits, CommandLineOverridesCountToo) {
   const std::string text = evolve_text(10, 20, 3);
   EXPECT_EQ(error_of(text), "");
-  const std::string message = error_of(text, {{}, 100'000, 1'000'000, 100'000, {}});
-  EXPECT_TRUE(contains(message, "the evolution's 10000000000000000 runs")) << message;
+  const std::string message = error_of(text, {{}, 1'000, 1'000'000, 1'000, {}});
+  EXPECT_TRUE(contains(message, "the evolution's 1000000000000 runs")) << message;
+  // One generation's trials are held and stored together: at most 10^7.
+  const std::string generation = error_of(text, {{}, 100'000, 1, 100'000, {}});
+  EXPECT_TRUE(contains(generation, "a generation of 100000 genomes x 100000 trials has 1e+10"))
+      << generation;
   EXPECT_TRUE(contains(error_of(text, {{"run.max_time_s=10000000"}, 1000, 100, 100, {}}),
                        "robot-ticks (robots x ticks at run.max_time_s)"));
 }
