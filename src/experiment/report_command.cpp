@@ -91,6 +91,7 @@ int run_report_command(const ReportOptions& options) {
   argv.push_back(nullptr);
   std::fflush(stdout);
   std::fflush(stderr);
+  g_signal.store(0);
   ForwardSignals forward;
   const pid_t parent = getpid();
   const pid_t child = fork();
