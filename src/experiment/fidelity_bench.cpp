@@ -10,10 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "core/rng.h"
 #include "experiment/config.h"
+#include "experiment/file_io.h"
 #include "sim/simulation.h"
 
 namespace sf {
@@ -252,12 +254,10 @@ void print_verdict(const FidelityComparison& c) {
 }
 
 int run_last_pickup_bench(const FidelityBenchOptions& options) {
-  std::ifstream in(options.reference_csv);
-  if (!in || std::filesystem::is_directory(options.reference_csv))
-    throw ConfigError(fmt::format("{}: cannot open reference measurements", options.reference_csv));
+  std::istringstream in(read_input_file(options.reference_csv, "reference measurements"));
   ReferenceConfiguration ref;
   ref.name = options.reference_csv;
-  ref.last_pickups_s = parse_reference_times(in, options.reference_csv);
+  ref.last_pickups_s = parse_reference_times(in, quote_input(options.reference_csv));
   double wall_s = 0.0;
   const auto ours = simulate_seeds(bench_config({}, options.sets), options, wall_s);
   std::vector<double> last;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "experiment/config.h"
+#include "experiment/file_io.h"
 
 namespace sf {
 
@@ -46,11 +47,9 @@ std::vector<std::string_view> split_commas(std::string_view line) {
   }
 }
 
-std::ifstream open_measurements(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in || fs::is_directory(path))
-    throw ConfigError(fmt::format("{}: cannot open reference measurements", path.string()));
-  return in;
+/// The file's text (a regular file of at most kMaxInputFileBytes), as a stream.
+std::istringstream open_measurements(const fs::path& path) {
+  return std::istringstream(read_input_file(path.string(), "reference measurements"));
 }
 
 /// A CSV with a header row: every later row is numbers, one per header column.
@@ -71,8 +70,8 @@ struct NumericTable {
 };
 
 NumericTable read_numeric_table(const fs::path& path) {
-  std::ifstream in = open_measurements(path);
-  const std::string file = path.string();
+  std::istringstream in = open_measurements(path);
+  const std::string file = quote_input(path.string());
   NumericTable table;
   std::string line;
   int line_number = 0;
@@ -252,8 +251,8 @@ std::vector<ReferenceConfiguration> load_reference_suite(const std::string& dire
     read_pickups(dir / required_string(*table, where, "pickups"), c.runs, count);
     for (const auto& run : c.runs) c.last_pickups_s.push_back(run.last_pickup_s);
     for (const auto& extra : string_list((*table)["last_pickup_only"], where, "last_pickup_only")) {
-      std::ifstream in = open_measurements(dir / extra);
-      const auto times = parse_reference_times(in, (dir / extra).string());
+      std::istringstream in = open_measurements(dir / extra);
+      const auto times = parse_reference_times(in, quote_input((dir / extra).string()));
       c.last_pickups_s.insert(c.last_pickups_s.end(), times.begin(), times.end());
     }
     suite.push_back(std::move(c));

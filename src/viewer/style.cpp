@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "viewer/time_spec.h"
+
 namespace sf {
 namespace {
 
@@ -33,7 +35,8 @@ void hide_layers(LayerSet& layers, std::string_view list) {
     if (!found) {
       std::string valid;
       for (const LayerInfo& l : kLayers) valid += (valid.empty() ? "" : ", ") + std::string(l.key);
-      throw std::invalid_argument(fmt::format("unknown layer '{}' (layers: {})", key, valid));
+      throw std::invalid_argument(
+          fmt::format("unknown layer '{}' (layers: {})", printable_input(key), valid));
     }
     if (comma == std::string_view::npos) break;
     list.remove_prefix(comma + 1);
