@@ -209,10 +209,54 @@ TEST_F(ArpcRobotFixture, AFindOnTheRepulsionLegSendsTheRobotHome) {
   set_food({{1.05, 1.0}});
   const Command out = step();
   EXPECT_EQ(out.pickup, 0);
+  EXPECT_TRUE(out.stop);  // "immediately returns": the rest of the leg is dropped
   EXPECT_EQ(robot.phase, ArpcPhase::kCpfa);
   EXPECT_EQ(robot.cpfa.state, CpfaState::kSurveying);  // CPFA survey, then home
   EXPECT_TRUE(robot.trip.found_on_leg);
   EXPECT_EQ(out.target, kNestCentre);
+}
+
+TEST_F(ArpcRobotFixture, StopOnPickupCanBeSwitchedOff) {
+  config.arpc.stop_on_pickup = ArpcSwitch::kOff;
+  init();
+  robot.phase = ArpcPhase::kRepulsionLeg;
+  in.position = {1.0, 1.0};
+  in.target = {5.0, 5.0};
+  set_food({{1.05, 1.0}});
+  const Command out = step();
+  EXPECT_EQ(out.pickup, 0);
+  EXPECT_FALSE(out.stop);  // the running drive goes on; the nest target waits for it
+  EXPECT_EQ(out.target, kNestCentre);
+}
+
+TEST_F(ArpcRobotFixture, CountsDeparturesByKind) {
+  robot.cpfa.state = CpfaState::kReturning;
+  in.in_nest = true;
+  step();  // empty map: uninformed
+  EXPECT_EQ(robot.cpfa.counters.random_trips, 1);
+  seed_cluster({1.0, 1.0});
+  robot.cpfa.state = CpfaState::kReturning;
+  step();
+  EXPECT_EQ(robot.counters.repulsion_trips, 1);
+  nest->pheromones().lay({-4.0, 1.0}, 0.0);
+  robot.cpfa.state = CpfaState::kReturning;
+  robot.phase = ArpcPhase::kCpfa;
+  step();
+  EXPECT_EQ(robot.cpfa.counters.pheromone_trips, 1);
+  EXPECT_EQ(robot.cpfa.counters.random_trips, 1);
+  EXPECT_EQ(robot.counters.repulsion_trips, 1);
+  EXPECT_EQ(robot.cpfa.counters.site_fidelity_trips, 0);
+}
+
+TEST_F(ArpcRobotFixture, LostFlagDoesNotSurviveTheNestInThePaperVariant) {
+  EXPECT_FALSE(settings.lost_persists);
+  robot.lost = true;
+  robot.cpfa.state = CpfaState::kReturning;
+  in.in_nest = true;
+  step();
+  EXPECT_FALSE(robot.lost);
+  EXPECT_FALSE(robot.wall_targets);
+  EXPECT_EQ(robot.counters.lost_trips, 0);
 }
 
 TEST_F(ArpcRobotFixture, ArrivalStartsASquareSpiralOfRadiusTauThenRandomSearch) {
@@ -322,9 +366,10 @@ TEST_F(AuthorsRobotFixture, SpiralStartsAfterSixInformedStepsAndEndsWithWallTarg
   EXPECT_EQ(robot.spiral.arch.index, 327);  // 0.01 * 0.3 * 327 > 0.98 >= 0.01 * 0.3 * 326
   EXPECT_TRUE(robot.trip.spiral_exhausted);
   EXPECT_TRUE(robot.wall_targets);
+  EXPECT_TRUE(robot.lost);
+  EXPECT_EQ(robot.counters.lost_resource_events, 1);
   EXPECT_NEAR(std::max(std::abs(in.target.x), std::abs(in.target.y)), settings.forage_half_m,
               1e-12);
-  EXPECT_FALSE(robot.memory.any_within(in.target, 1.5));  // >= 2 alpha from the trip's points
   EXPECT_EQ(radio, (std::vector<std::uint32_t>{0}));
 }
 
@@ -342,8 +387,182 @@ TEST_F(AuthorsRobotFixture, FruitlessInformedTripsSpiralWithTheLostGrowthForGood
   ASSERT_EQ(robot.phase, ArpcPhase::kSpiral);
   EXPECT_FALSE(robot.mission_spiral);
   EXPECT_TRUE(robot.trip.lost_spiral);
+  EXPECT_TRUE(robot.lost);  // set by the lost-resource rule
+  EXPECT_EQ(robot.counters.lost_resource_events, 1);
   EXPECT_EQ(robot.spiral.arch.growth_m_per_rad, 0.05);
   EXPECT_EQ(robot.spiral_growth_m_per_rad, 0.05);  // later mission spirals use it too
+}
+
+TEST_F(AuthorsRobotFixture, PickupStopsTheRobotInEveryPhase) {
+  robot.start_pending = false;
+  set_food({{1.05, 1.0}});
+  in.position = {1.0, 1.0};
+  in.target = {5.0, 5.0};
+  for (const ArpcPhase phase : {ArpcPhase::kCpfa, ArpcPhase::kRepulsionLeg, ArpcPhase::kSpiral}) {
+    robot.phase = phase;
+    robot.cpfa.state = CpfaState::kSearching;
+    robot.cpfa.holding_food = false;
+    const Command out = step();
+    EXPECT_EQ(out.pickup, 0);
+    EXPECT_TRUE(out.stop);
+    EXPECT_EQ(out.target, kNestCentre);
+    EXPECT_EQ(robot.cpfa.state, CpfaState::kReturning);
+  }
+}
+
+/// Wall points within 2 alpha of the trip's points everywhere: no "unvisited" draw succeeds.
+void cover_the_walls(RepulsiveMemory& memory, double h) {
+  for (double t = -h; t <= h; t += 1.0) {
+    for (const Vec2 p : {Vec2{t, h}, Vec2{t, -h}, Vec2{h, t}, Vec2{-h, t}}) memory.record(p, 0.75);
+  }
+}
+
+TEST_F(AuthorsRobotFixture, AnExhaustedSpiralTakesOnePlainWallPointThenUnvisitedOnes) {
+  config.cpfa.prob_return_to_nest = 0.0;
+  init();
+  robot.start_pending = false;
+  cover_the_walls(robot.memory, settings.forage_half_m);
+  robot.phase = ArpcPhase::kSpiral;
+  robot.mission_spiral = true;
+  robot.spiral.archimedean = true;
+  robot.spiral.arch = ArchimedeanSpiral{{2.0, 2.0}, 0.3, 0.01, settings.tau_m, 326};  // last
+  in.position = in.target = robot.spiral.waypoint();
+  at_tick(16);  // a decision tick, not a recording tick
+  CpfaRobot replay = robot.cpfa;
+  Command plain;
+  replay.rng.uniform01();  // the spiral's p_r draw
+  cpfa_random_departure(replay, CpfaStep{k.cpfa, in, plain});
+  Command out = step();
+  ASSERT_EQ(robot.phase, ArpcPhase::kCpfa);
+  EXPECT_TRUE(robot.wall_targets);
+  EXPECT_EQ(out.target, plain.target);  // one draw, although it lies near the trip's points
+  // The next reached target: up to 50 draws for a point >= 2 alpha from the trip's points;
+  // none is free here, so the 50th is taken.
+  in.position = in.target = out.target;
+  at_tick(24);
+  replay = robot.cpfa;
+  replay.rng.uniform01();  // p_r
+  Command unvisited;
+  for (int i = 0; i < 50; ++i) cpfa_random_departure(replay, CpfaStep{k.cpfa, in, unvisited});
+  out = step();
+  EXPECT_EQ(out.target, unvisited.target);
+}
+
+/// A robot home with a resource and a remembered site that site fidelity will choose.
+struct AuthorsLostFixture : AuthorsRobotFixture {
+  const Vec2 site{2.5, -2.0};
+  void SetUp() override {
+    AuthorsRobotFixture::SetUp();
+    config.cpfa.rate_site_fidelity = 1e-9;  // P(k; ~0) = 1: site fidelity at every return
+    config.cpfa.prob_return_to_nest = 0.0;
+    init();
+    robot.start_pending = false;
+  }
+  void come_home_with_food() {
+    robot.phase = ArpcPhase::kCpfa;
+    robot.cpfa.state = CpfaState::kReturning;
+    robot.cpfa.holding_food = true;
+    robot.cpfa.update_fidelity = true;
+    robot.cpfa.site_fidelity = site;
+    robot.cpfa.resource_density = 1;
+    in.in_nest = true;
+    in.position = {0.1, 0.0};
+  }
+  /// Drives the departure to the site and takes the first search decision there.
+  Command arrive_and_search() {
+    in.in_nest = false;
+    in.position = in.target = site;
+    at_tick(32 * 10 + 8);
+    step();  // DEPARTING: arrived, SEARCHING
+    EXPECT_EQ(robot.cpfa.state, CpfaState::kSearching);
+    at_tick(32 * 10 + 16);
+    return step();
+  }
+};
+
+TEST_F(AuthorsLostFixture, LostFlagSurvivesADelivery) {
+  robot.lost = true;
+  come_home_with_food();
+  const Command out = step();
+  EXPECT_TRUE(out.deliver);
+  EXPECT_EQ(out.target, site);
+  EXPECT_EQ(robot.cpfa.counters.site_fidelity_trips, 1);
+  EXPECT_TRUE(robot.lost);
+  EXPECT_TRUE(robot.wall_targets);
+  EXPECT_EQ(robot.counters.lost_trips, 1);
+}
+
+TEST_F(AuthorsLostFixture, LostFlagTakesPrecedenceOverInformedSearch) {
+  robot.lost = true;
+  come_home_with_food();
+  step();
+  ASSERT_TRUE(robot.cpfa.informed);
+  const Command out = arrive_and_search();
+  ASSERT_TRUE(out.set_target);
+  EXPECT_NEAR(std::max(std::abs(out.target.x), std::abs(out.target.y)), settings.forage_half_m,
+              1e-12);  // a wall target, not an informed step
+  EXPECT_FALSE(robot.cpfa.informed);
+  EXPECT_EQ(robot.cpfa.search_time, 0);
+}
+
+TEST_F(AuthorsLostFixture, WithoutTheFlagTheSameTripSearchesInformed) {
+  come_home_with_food();
+  step();
+  EXPECT_FALSE(robot.wall_targets);
+  const Command out = arrive_and_search();
+  ASSERT_TRUE(out.set_target);
+  EXPECT_NEAR(distance(out.target, site), config.cpfa.search_step_m, 1e-12);
+  EXPECT_TRUE(robot.cpfa.informed);
+  EXPECT_EQ(robot.cpfa.search_time, 1);
+}
+
+TEST_F(AuthorsLostFixture, ASweepTripScansOnceAtTheSiteFirst) {
+  robot.lost = true;
+  come_home_with_food();
+  step();
+  set_food({site + Vec2{0.05, 0.0}});
+  const Command out = arrive_and_search();
+  EXPECT_EQ(out.pickup, 0);
+  EXPECT_EQ(out.target, kNestCentre);
+}
+
+TEST_F(AuthorsLostFixture, LostFlagIsClearedByAGiveUp) {
+  config.cpfa.prob_return_to_nest = 1.0;
+  init();
+  robot.start_pending = false;
+  robot.lost = true;
+  robot.wall_targets = true;
+  robot.cpfa.state = CpfaState::kSearching;
+  in.position = in.target = {3.0, 3.0};
+  step();
+  EXPECT_EQ(robot.cpfa.state, CpfaState::kReturning);
+  EXPECT_FALSE(robot.lost);
+  EXPECT_EQ(robot.cpfa.counters.give_ups, 1);
+  in.in_nest = true;
+  in.position = {0.1, 0.0};
+  step();
+  EXPECT_FALSE(robot.wall_targets);  // the next trip searches as CPFA does
+  EXPECT_EQ(robot.counters.lost_trips, 0);
+}
+
+TEST_F(AuthorsLostFixture, LostFlagIsClearedByARepulsionTripButNotByARandomOne) {
+  robot.lost = true;
+  robot.cpfa.state = CpfaState::kReturning;
+  in.in_nest = true;
+  in.position = {0.1, 0.0};
+  at_tick(0);  // repulsion chosen with probability t / 120 s = 0: a random trip
+  step();
+  EXPECT_EQ(robot.cpfa.counters.random_trips, 1);
+  EXPECT_TRUE(robot.lost);
+  EXPECT_TRUE(robot.wall_targets);
+  robot.cpfa.state = CpfaState::kReturning;
+  at_tick(16 * 200);  // t >= 120 s: always a repulsion target (the empty map is free)
+  step();
+  EXPECT_EQ(robot.phase, ArpcPhase::kRepulsionLeg);
+  EXPECT_EQ(robot.counters.repulsion_trips, 1);
+  EXPECT_FALSE(robot.lost);
+  EXPECT_FALSE(robot.wall_targets);
+  EXPECT_EQ(robot.counters.lost_trips, 1);
 }
 
 }  // namespace

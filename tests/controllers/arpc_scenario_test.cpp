@@ -45,6 +45,28 @@ TEST_P(ArpcScenario, CollectsEveryResourceOfASmallArena) {
   }
 }
 
+TEST_P(ArpcScenario, TelemetryCountsTripsByKindWithCpfasNames) {
+  const RunResult r = simulate(small_arena(GetParam()));
+  const auto x = extras_of(r);
+  const double trips = x.at("site_fidelity_trips") + x.at("pheromone_trips") +
+                       x.at("repulsion_trips") + x.at("random_trips");
+  EXPECT_EQ(trips, x.at("arpc_reports"));  // one departure per return to the nest
+  EXPECT_GT(x.at("random_trips"), 0.0);
+  EXPECT_GT(x.at("site_fidelity_trips"), 0.0);
+  EXPECT_EQ(x.at("repulsion_trips"), x.at("arpc_repulsion_trips"));
+  EXPECT_DOUBLE_EQ(x.at("arpc_points_per_report"),
+                   x.at("arpc_points_reported") / x.at("arpc_reports"));
+  EXPECT_GT(x.at("arpc_lost_resource_events"), 0.0);
+  EXPECT_GE(x.at("arpc_max_clusters"), x.at("arpc_clusters"));
+  EXPECT_TRUE(x.contains("arpc_forced_clusters"));
+  EXPECT_TRUE(x.contains("give_ups"));
+  if (GetParam() == ArpcVariant::kPaper) {
+    EXPECT_EQ(x.at("arpc_lost_trips"), 0.0);  // the flag does not survive the nest
+  } else {
+    EXPECT_GT(x.at("arpc_lost_trips"), 0.0);
+  }
+}
+
 TEST_P(ArpcScenario, SameSeedGivesIdenticalResultsDifferentSeedsDiffer) {
   SimConfig c = small_arena(GetParam());
   const std::string a = run_result_json(c, simulate(c));

@@ -33,6 +33,8 @@ TEST(ArpcSettings, PaperVariantDefaults) {
   EXPECT_FALSE(s.informed_lost_spiral);
   EXPECT_FALSE(s.start_searching);
   EXPECT_TRUE(s.survey);
+  EXPECT_TRUE(s.stop_on_pickup);  // "immediately returns" (docs/fidelity.md)
+  EXPECT_FALSE(s.lost_persists);
 }
 
 TEST(ArpcSettings, AuthorsCodeVariantDefaults) {
@@ -58,6 +60,8 @@ TEST(ArpcSettings, AuthorsCodeVariantDefaults) {
   EXPECT_TRUE(s.informed_lost_spiral);
   EXPECT_TRUE(s.start_searching);
   EXPECT_FALSE(s.survey);
+  EXPECT_TRUE(s.stop_on_pickup);
+  EXPECT_TRUE(s.lost_persists);
 }
 
 TEST(ArpcSettings, ExplicitKeysOverrideTheVariantInAnyOrder) {
@@ -70,6 +74,8 @@ TEST(ArpcSettings, ExplicitKeysOverrideTheVariantInAnyOrder) {
     apply_override(c, "arpc.spiral=square");
     apply_override(c, "arpc.forced_clusters=off");
     apply_override(c, "arpc.repulsion_ramp_s=0");
+    apply_override(c, "arpc.stop_on_pickup=off");
+    apply_override(c, "arpc.lost_persists=off");
     if (variant_last) set_variant();
     const ArpcSettings s = resolve_arpc_settings(c);
     EXPECT_TRUE(s.bounded_memory);
@@ -77,6 +83,8 @@ TEST(ArpcSettings, ExplicitKeysOverrideTheVariantInAnyOrder) {
     EXPECT_FALSE(s.archimedean_spiral);
     EXPECT_FALSE(s.forced_clusters);
     EXPECT_EQ(s.repulsion_ramp_s, 0.0);
+    EXPECT_FALSE(s.stop_on_pickup);
+    EXPECT_FALSE(s.lost_persists);
     EXPECT_TRUE(s.wall_targets_after_spiral);  // untouched knobs still follow the variant
   }
 }

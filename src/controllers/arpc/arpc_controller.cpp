@@ -24,6 +24,19 @@ void ArpcController::deliver_field_reports(Nest& nest) {
   radio_.clear();
 }
 
+void ArpcController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+  CpfaCounters cpfa;
+  ArpcCounters arpc;
+  for (const ArpcRobot& r : robots_) {
+    cpfa += r.cpfa.counters;
+    arpc += r.counters;
+  }
+  append_cpfa_counters(cpfa, extras);
+  extras.emplace_back("repulsion_trips", arpc.repulsion_trips);
+  extras.emplace_back("arpc_lost_resource_events", arpc.lost_resource_events);
+  extras.emplace_back("arpc_lost_trips", arpc.lost_trips);
+}
+
 void ArpcController::fill_snapshot(Snapshot& snapshot) const {
   for (std::uint32_t i = 0; i < robots_.size(); ++i) {
     const auto [first, second] = robots_[i].memory.chronological();

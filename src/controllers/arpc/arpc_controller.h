@@ -3,7 +3,9 @@
 // vector, the nest component in arpc_nest.h. Paper §4–5 by default; arpc.variant =
 // "authors-code" runs the behaviour of the authors' newest ARGoS code (docs/fidelity.md).
 #include <span>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "controllers/arpc/arpc_nest.h"
@@ -30,6 +32,10 @@ class ArpcController {
   static std::span<const std::string_view> state_names() { return kArpcStateNames; }
   /// Recorded, not yet reported points of every robot (yellow in the paper's Fig. 2).
   void fill_snapshot(Snapshot& snapshot) const;
+  /// Trips by kind with CPFA's names ("site_fidelity_trips", "pheromone_trips",
+  /// "random_trips", plus "pheromones_laid", "give_ups"), then "repulsion_trips",
+  /// "arpc_lost_resource_events" and "arpc_lost_trips".
+  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
   const ArpcRobot& robot(std::uint32_t i) const { return robots_[i]; }
   const ArpcSettings& settings() const { return settings_; }
 

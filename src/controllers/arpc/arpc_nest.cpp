@@ -136,6 +136,9 @@ void ArpcNest::append_extras(std::vector<std::pair<std::string, double>>& extras
   add("arpc_max_clusters", static_cast<double>(s.max_clusters));
   add("arpc_reports", static_cast<double>(s.reports));
   add("arpc_points_reported", static_cast<double>(s.points_reported));
+  add("arpc_points_per_report",
+      s.reports > 0 ? static_cast<double>(s.points_reported) / static_cast<double>(s.reports)
+                    : 0.0);
   add("arpc_map_updates", static_cast<double>(s.map_updates));
   add("arpc_repulsion_trips", static_cast<double>(s.repulsion_trips));
   add("arpc_repulsion_resolved", static_cast<double>(s.repulsion_resolved));

@@ -92,6 +92,8 @@ struct ArpcParams {
   ArpcSwitch informed_lost_spiral = ArpcSwitch::kAuto;    ///< off / on
   ArpcStartState start_state = ArpcStartState::kAuto;     ///< departing / searching
   ArpcSwitch survey = ArpcSwitch::kAuto;                  ///< on / off
+  ArpcSwitch stop_on_pickup = ArpcSwitch::kAuto;          ///< on / on
+  ArpcSwitch lost_persists = ArpcSwitch::kAuto;           ///< off / on
 
   void visit_fields(FieldVisitor& v);
 };
@@ -163,6 +165,12 @@ inline void ArpcParams::visit_fields(FieldVisitor& v) {
              "robots start departing to the nest (paper, CPFA) or searching (authors-code)");
   visit_enum(v, "survey", survey, kArpcSwitchNames,
              "CPFA survey after a pickup (paper: on; authors-code: off)");
+  visit_enum(v, "stop_on_pickup", stop_on_pickup, kArpcSwitchNames,
+             "a pickup stops the robot (cancels the running drive and the queue) before it "
+             "heads home (paper and authors-code: on)");
+  visit_enum(v, "lost_persists", lost_persists, kArpcSwitchNames,
+             "the lost-resource flag survives the nest: later site-fidelity, pheromone and "
+             "random trips sweep wall targets (authors-code: on)");
 }
 
 }  // namespace sf

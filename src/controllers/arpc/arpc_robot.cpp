@@ -15,9 +15,11 @@ void enter_searching(ArpcRobot& r) {
   r.cpfa.search_time = 0;
 }
 
-/// CPFA's pickup, plus the trip bookkeeping and the authors' skipped survey.
+/// CPFA's pickup, plus the trip bookkeeping, the stop (the running drive and the queue are
+/// dropped, so the robot turns home at once) and the authors' skipped survey.
 bool pickup(ArpcRobot& r, const ArpcStep& s) {
   if (!cpfa_try_pickup(r.cpfa, s.cpfa())) return false;
+  s.out.stop = s.settings().stop_on_pickup;
   r.trip.found_on_leg |= r.phase == ArpcPhase::kRepulsionLeg;
   r.trip.found_in_spiral |= r.phase == ArpcPhase::kSpiral && r.mission_spiral;
   r.phase = ArpcPhase::kCpfa;
@@ -30,6 +32,7 @@ bool pickup(ArpcRobot& r, const ArpcStep& s) {
 void give_up(ArpcRobot& r, const ArpcStep& s) {
   cpfa_give_up(r.cpfa, s.cpfa());
   r.phase = ArpcPhase::kCpfa;
+  r.lost = false;
 }
 
 /// Authors' code: a wall point at least 2 alpha from this trip's points (last draw otherwise).
@@ -52,14 +55,18 @@ void exhaust_spiral(ArpcRobot& r, const ArpcStep& s) {
   r.cpfa.informed = false;
   if (s.settings().wall_targets_after_spiral) {
     r.wall_targets = true;
-    wall_target(r, s);
+    cpfa_random_departure(r.cpfa, s.cpfa());  // the authors: one plain wall point first
   } else {
     cpfa_uninformed_step(r.cpfa, s.cpfa());
   }
 }
 
+/// Every spiral starts because an informed target gave nothing: the authors'
+/// DetectLostResource, which also sets the lost-resource flag.
 void start_spiral(ArpcRobot& r, const ArpcStep& s, Vec2 centre, bool mission) {
   const ArpcSettings& k = s.settings();
+  r.lost = true;
+  ++r.counters.lost_resource_events;
   r.phase = ArpcPhase::kSpiral;
   r.awaiting_spiral = false;
   r.mission_spiral = mission;
@@ -113,18 +120,22 @@ void choose_departure(ArpcRobot& r, const ArpcStep& s, ArpcNest& nest) {
       c.using_site_fidelity = false;
       r.phase = ArpcPhase::kRepulsionLeg;
       r.trip.repulsion_trip = true;
+      r.lost = false;  // the authors clear isLostResource when a low-cluster trip is chosen
+      ++r.counters.repulsion_trips;
       return;
     }
   }
   cpfa_random_departure(c, s.cpfa());
+  ++c.counters.random_trips;
 }
 
-void reset_trip(ArpcRobot& r) {
+void reset_trip(ArpcRobot& r, const ArpcSettings& k) {
   r.phase = ArpcPhase::kCpfa;
   r.trip = TripReport{};
   r.awaiting_spiral = false;
   r.mission_spiral = false;
   r.wall_targets = false;
+  if (!k.lost_persists) r.lost = false;
 }
 
 }  // namespace
@@ -170,10 +181,8 @@ void arpc_searching(ArpcRobot& r, const ArpcStep& s) {
   if (!c.holding_food && pickup(r, s)) return;
   if (c.holding_food || !cpfa_search_target_reached(s.cpfa())) return;
   if (c.rng.uniform01() < arpc_return_probability(r, s)) return give_up(r, s);
-  if (!c.informed) {
-    if (r.wall_targets) return wall_target(r, s);
-    return cpfa_uninformed_step(c, s.cpfa());
-  }
+  if (r.wall_targets) return wall_target(r, s);  // before informed search (authors' order)
+  if (!c.informed) return cpfa_uninformed_step(c, s.cpfa());
   if (distance(s.in.position, s.in.target) >= s.k.cpfa.target_tolerance_m) return;
   if (start_spiral_if_due(r, s)) return;
   cpfa_informed_step(c, s.cpfa());
@@ -214,8 +223,12 @@ void arpc_returning(ArpcRobot& r, const ArpcStep& s, ArpcNest* nest) {
   nest->report_trip(s.robot, first, second, r.trip);
   r.memory.clear();
   if (c.holding_food) cpfa_deliver(c, s.cpfa(), nest->pheromones());
-  reset_trip(r);
+  reset_trip(r, s.settings());
   choose_departure(r, s, *nest);
+  if (r.lost) {  // persisting flag (a repulsion trip has cleared it): this trip sweeps walls
+    r.wall_targets = true;
+    ++r.counters.lost_trips;
+  }
   cpfa_leave_nest(c);
 }
 

@@ -24,6 +24,21 @@ enum class ArpcPhase : std::uint8_t { kCpfa, kRepulsionLeg, kSpiral };
 inline constexpr std::array<std::string_view, 6> kArpcStateNames = {
     "departing", "searching", "returning", "surveying", "repulsion-leg", "spiralling"};
 
+/// ARPC's own trip telemetry (CPFA's trip kinds are in CpfaRobot::counters), summed over the
+/// swarm into the run's extras.
+struct ArpcCounters {
+  std::int32_t repulsion_trips = 0;       ///< departures to a repulsion target
+  std::int32_t lost_resource_events = 0;  ///< the lost-resource rule started a spiral
+  std::int32_t lost_trips = 0;  ///< departures with the persisting lost flag set (sweep trips)
+
+  ArpcCounters& operator+=(const ArpcCounters& o) {
+    repulsion_trips += o.repulsion_trips;
+    lost_resource_events += o.lost_resource_events;
+    lost_trips += o.lost_trips;
+    return *this;
+  }
+};
+
 struct ArpcRobot {
   CpfaRobot cpfa;
   ArpcPhase phase = ArpcPhase::kCpfa;
@@ -31,8 +46,15 @@ struct ArpcRobot {
   TripReport trip;               ///< outcome of the current trip, told to the nest on return
   bool awaiting_spiral = false;  ///< arrived at a repulsion target; informed steps before spiral
   bool mission_spiral = false;   ///< the running spiral is the repulsion target's
-  bool wall_targets = false;     ///< after an exhausted spiral (authors' code)
-  bool start_pending = false;    ///< authors' start: first tick sets a wall target, searching
+  /// Wall targets at every reached search target, before any informed or uninformed step:
+  /// after an exhausted spiral (authors' code), or for a whole trip begun with `lost` set.
+  bool wall_targets = false;
+  /// The authors' isLostResource: set by the lost-resource rule (a spiral after fruitless
+  /// informed steps); cleared by a give-up and by a repulsion trip, and, unless
+  /// settings.lost_persists, at the nest.
+  bool lost = false;
+  bool start_pending = false;  ///< authors' start: first tick sets a wall target, searching
+  ArpcCounters counters;
   Vec2 spiral_centre;
   ArpcSpiral spiral;
   double spiral_growth_m_per_rad = 0.01;  ///< authors: becomes the lost growth for good

@@ -79,6 +79,8 @@ void resolve_robot_knobs(const ArpcParams& p, bool authors, ArpcSettings& s) {
   s.start_searching = pick(p.start_state, authors, ArpcStartState::kDeparting,
                            ArpcStartState::kSearching) == ArpcStartState::kSearching;
   s.survey = pick_switch(p.survey, authors, true, false);
+  s.stop_on_pickup = pick_switch(p.stop_on_pickup, authors, true, true);
+  s.lost_persists = pick_switch(p.lost_persists, authors, false, true);
 }
 
 }  // namespace

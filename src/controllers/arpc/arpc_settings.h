@@ -51,6 +51,8 @@ struct ArpcSettings {
   bool informed_lost_spiral = false;
   bool start_searching = false;
   bool survey = true;
+  bool stop_on_pickup = true;
+  bool lost_persists = false;
 };
 
 /// Resolves config.arpc against config.arena and config.run. Throws std::invalid_argument
