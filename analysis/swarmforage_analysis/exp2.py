@@ -66,6 +66,12 @@ def table2_rows(intervals, done, design):
                        arpc_90_100_mean_s=a["mean_90_100_s"],
                        endgame_improvement_pct=stats.endgame_improvement_pct(
                            g["mean_90_100_s"], a["mean_90_100_s"]))
+            # How many runs each mean is over: a run that did not reach a milestone (unfinished
+            # at the time limit) has no interval and is left out.
+            for prefix, source in (("gpfa", g), ("arpc", a)):
+                row.update({f"{prefix}_n_runs": int(source["n_runs"]),
+                            f"{prefix}_n_80_90": int(source["n_80_90"]),
+                            f"{prefix}_n_90_100": int(source["n_90_100"])})
             distribution = facet.get(DISTRIBUTION, constant_value(done, DISTRIBUTION))
             row.update(_paper_columns(distribution))
             rows.append(row)
@@ -113,8 +119,25 @@ def _paper_setting_note(done):
 TABLE2_CAPTION = (
     "Duration of the final collection phases (s), as the paper's Table 2: for each run the "
     "difference of its 90 % and 80 % (and 100 % and 90 %) {kind} milestone times, then the MEAN "
-    "over the runs that reached both milestones. Endgame improvement = (GPFA 90→100 − ARPC "
+    "over the runs that reached both milestones (gpfa_n_*, arpc_n_* of *_n_runs; a run "
+    "unfinished at the time limit has no interval). Endgame improvement = (GPFA 90→100 − ARPC "
     "90→100) / GPFA 90→100 × 100 %. paper_* columns: the published Table 2.")
+
+
+def _left_out_note(table2):
+    """A sentence when Table 2's means leave out runs that did not reach a milestone."""
+    parts = []
+    for prefix in ("gpfa", "arpc"):
+        for name in ("80_90", "90_100"):
+            missing = int((table2[f"{prefix}_n_runs"] - table2[f"{prefix}_n_{name}"]).sum())
+            if missing:
+                parts.append(f"{missing} {prefix.upper()} run(s) from the {name.replace('_', '→')} "
+                             "mean")
+    if not parts:
+        return None
+    return ("Table 2 leaves out " + ", ".join(parts) + ": those runs did not reach both "
+            "milestones before the time limit, and their intervals, longer than any counted, are "
+            "missing from the means, which therefore understate the final phase.")
 INTERVALS_CAPTION = (
     "Final-phase intervals per algorithm (s): per-run difference of milestone times, then "
     "mean, median and sd over the n runs that reached both milestones ({kind} milestones).")
@@ -142,9 +165,9 @@ def exp2_section(data, done, design, out_dir):
     else:
         section.add(Table("exp2_table2", TABLE2_CAPTION.format(kind=design.milestone_kind),
                           table2))
-        note = _paper_setting_note(done)
-        if note:
-            section.text(note)
+        for note in (_left_out_note(table2), _paper_setting_note(done)):
+            if note:
+                section.text(note)
     for note in notes:
         section.text(note)
     return section

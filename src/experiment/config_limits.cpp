@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "controllers/arpc/arpc_settings.h"
+#include "controllers/gpfa/gpfa_geometry.h"
 #include "world/resource_layout.h"
 #include "world/start_placement.h"
 
@@ -46,7 +47,7 @@ double estimated_run_memory_bytes(const SimConfig& c) {
       bytes += robots * static_cast<double>(settings.lambda) * kBytesPerMemoryPoint;
   }
   if (c.swarm.algorithm == Algorithm::kGpfa) {
-    const double cols = std::ceil(c.arena.size_m / c.gpfa.cell_size_m);
+    const double cols = std::ceil(c.arena.size_m / gpfa_cell_size_m(c) - 1e-9);
     bytes += cols * cols * kBytesPerGpfaCell;
   }
   return bytes;
@@ -65,6 +66,8 @@ std::optional<std::string> config_problem(const SimConfig& c) {
         robot_ticks(c), kMaxRobotTicksPerRun);
   if (auto problem = arpc_params_problem(c.arpc)) return problem;
   if (auto problem = memory_problem(c)) return problem;
+  if (c.swarm.algorithm == Algorithm::kGpfa)
+    if (auto problem = gpfa_spiral_problem(c)) return problem;
   if (auto problem = resource_layout_problem(c.arena, c.resources))
     return fmt::format("key 'resources.count': {}", *problem);
   if (auto problem =

@@ -88,9 +88,25 @@ Vec2 SquareSpiral::leg_end() const {
   return leg_start + spiral_leg_direction(leg) * length_m;
 }
 
+Vec2 SquareSpiral::leg_target() const {
+  return clamp_to(clamp_around(leg_end(), centre, max_radius_m), clip_half_m);
+}
+
+std::int64_t SquareSpiral::leg_steps() const {
+  if (!(max_step_m < kUnboundedM)) return 1;
+  const double length_m = distance(clamp_to(leg_start, clip_half_m), leg_target());
+  return std::max<std::int64_t>(1,
+                                static_cast<std::int64_t>(std::ceil(length_m / max_step_m - 1e-9)));
+}
+
 Vec2 SquareSpiral::waypoint() const {
   if (to_leg_start) return clamp_to(leg_start, clip_half_m);
-  return clamp_to(clamp_around(leg_end(), centre, max_radius_m), clip_half_m);
+  const Vec2 end = leg_target();
+  if (!(max_step_m < kUnboundedM)) return end;
+  const std::int64_t steps = leg_steps();
+  if (step + 1 >= steps) return end;
+  const Vec2 start = clamp_to(leg_start, clip_half_m);
+  return start + (end - start) * (static_cast<double>(step + 1) / static_cast<double>(steps));
 }
 
 void SquareSpiral::advance() {
@@ -100,11 +116,16 @@ void SquareSpiral::advance() {
     to_leg_start = false;
     return;
   }
+  if (step + 1 < leg_steps()) {
+    ++step;
+    return;
+  }
+  step = 0;
   if (final_leg) {
     done = true;
     return;
   }
-  const Vec2 reached = waypoint();
+  const Vec2 reached = leg_target();
   leg_start = leg_end();
   ++leg;
   if (!settle(*this)) return;

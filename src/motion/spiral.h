@@ -21,6 +21,10 @@
 //                 drives from the clipped end of the last inside leg to the clipped start of the
 //                 next; the spiral is finished once four legs in a row (a whole circuit) lie
 //                 outside.
+//   max_step_m    (optional, +infinity by default) a leg longer than this is driven as equal
+//                 steps of at most max_step_m, each one a waypoint on the leg: an open-loop drive
+//                 that starts with a small heading error then drifts off the leg by at most
+//                 max_step_m times that error, not the whole leg's length times it.
 #include <cstdint>
 #include <limits>
 
@@ -42,8 +46,10 @@ struct SquareSpiral {
   double clip_half_m = kUnboundedM;   ///< half-side of the clip square centred on (0, 0)
   std::int64_t robot_index = 1;       ///< i in 1..robots; 1 of 1 = the plain spiral
   std::int64_t robots = 1;
-  std::int64_t leg = 0;       ///< leg being driven
-  Vec2 leg_start;             ///< unclipped start corner of `leg`
+  double max_step_m = kUnboundedM;  ///< longest drive along a leg (waypoints in between)
+  std::int64_t leg = 0;             ///< leg being driven
+  std::int64_t step = 0;            ///< with max_step_m: the step of `leg` being driven, from 0
+  Vec2 leg_start;                   ///< unclipped start corner of `leg`
   bool to_leg_start = false;  ///< heading first to the clipped start of `leg` (after skipped legs)
   bool final_leg = false;     ///< `leg` is cut at the radius and is the last one
   bool done = false;
@@ -57,6 +63,12 @@ struct SquareSpiral {
   bool finished() const { return done; }
   /// Unclipped, uncut end corner of the current leg.
   Vec2 leg_end() const;
+
+ private:
+  /// Clipped, cut end of the current leg.
+  Vec2 leg_target() const;
+  /// Equal steps the current leg is driven in (1 without max_step_m).
+  std::int64_t leg_steps() const;
 };
 
 /// Plain spiral (legs 1, 1, 2, 2, ... gaps) around `centre`, finished at `max_radius_m`.

@@ -99,6 +99,27 @@ class PipelineTest(unittest.TestCase):
             self.assertAlmostEqual(row["endgame_improvement_pct"], published["endgame_pct"],
                                    delta=0.015)
 
+    def test_table2_counts_the_runs_its_means_leave_out(self):
+        def model(config, replicate, seed):
+            times = table2_model(config, replicate, seed)
+            if config["swarm.algorithm"] == "gpfa" and replicate < 2:
+                times[-1] = 1e9  # the last resource is never found: unfinished at the limit
+            return times
+        spec = SweepSpec("t2u", {"swarm.algorithm": ["gpfa", "arpc"]}, 4,
+                         base={"resources.count": 50}, model=model)
+        out = self._build(spec)
+        row = self._csv(out, "exp2_table2").iloc[0]
+        self.assertEqual(row["gpfa_n_runs"], 4)
+        self.assertEqual(row["gpfa_n_80_90"], 4)
+        self.assertEqual(row["gpfa_n_90_100"], 2)
+        self.assertEqual(row["arpc_n_90_100"], 4)
+        # The mean is over the two finished runs only (replicates 2 and 3: -20 s and +20 s).
+        published = paper_values.TABLE2["random"]
+        self.assertAlmostEqual(row["gpfa_90_100_mean_s"], published["gpfa_90_100"], places=6)
+        with open(os.path.join(out, "report.md"), encoding="utf-8") as handle:
+            text = handle.read()
+        self.assertIn("Table 2 leaves out 2 GPFA run(s) from the 90→100 mean", text)
+
     def test_wilcoxon_pairs_runs_by_replicate(self):
         spec = SweepSpec("pair", {"swarm.algorithm": ["gpfa", "arpc"]}, 6, model=paired_model)
         row = self._csv(self._build(spec), "comparisons").iloc[0]

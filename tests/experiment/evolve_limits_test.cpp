@@ -83,6 +83,7 @@ TEST(EvolveLimits, LargestGenomeTakesEachGeneAtItsLargerBound) {
   // Memory of a GPFA run grows as the cells shrink: the smaller bound is the larger genome.
   EvolveSpec gpfa = spec;
   gpfa.base.swarm.algorithm = Algorithm::kGpfa;
+  gpfa.base.gpfa.grid = GpfaGrid::kFixedSize;  // gpfa.cell_size_m sizes the fixed-size grid only
   const LargestGenome memory = largest_genome(gpfa, estimated_run_memory_bytes);
   EXPECT_EQ(memory.config.swarm.robots, 200);
   EXPECT_DOUBLE_EQ(memory.config.gpfa.cell_size_m, 0.5);

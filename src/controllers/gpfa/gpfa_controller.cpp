@@ -1,6 +1,8 @@
 #include "controllers/gpfa/gpfa_controller.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "controllers/gpfa/spiral_search.h"
 
@@ -8,12 +10,18 @@ namespace sf {
 
 GpfaNest::GpfaNest(const SimConfig& config)
     : cpfa_(config),
-      grid_(config.arena.size_m, config.gpfa.cell_size_m),
+      grid_(gpfa_grid_geometry(config)),
       rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kNest),
       forage_half_m_(config.arena.forage_half_m()),
-      min_points_per_visit_(config.gpfa.visit_min_points) {}
+      min_points_per_visit_(config.gpfa.visit_min_points),
+      whole_grid_(config.gpfa.grid == GpfaGrid::kArena3x3) {
+  const double cells = static_cast<double>(grid_.cell_count());
+  milestone_cells_ = {static_cast<std::int32_t>(std::ceil(0.5 * cells - 1e-9)),
+                      static_cast<std::int32_t>(std::ceil(0.9 * cells - 1e-9)), grid_.cell_count()};
+  milestone_s_.fill(std::numeric_limits<double>::quiet_NaN());
+}
 
-void GpfaNest::report(std::span<const Vec2> trajectory) {
+void GpfaNest::report(std::span<const Vec2> trajectory, double time_s) {
   if (trajectory.empty()) return;
   ++reports_;
   if (min_points_per_visit_ == 0) {
@@ -21,11 +29,19 @@ void GpfaNest::report(std::span<const Vec2> trajectory) {
   } else {
     grid_.add_points(trajectory, static_cast<std::int32_t>(min_points_per_visit_));
   }
+  for (size_t k = 0; k < milestone_cells_.size(); ++k)
+    if (std::isnan(milestone_s_[k]) && grid_.cells_visited() >= milestone_cells_[k])
+      milestone_s_[k] = time_s;
 }
 
-Vec2 GpfaNest::choose_target(Vec2 reference) {
-  ++grid_trips_;
-  const Vec2 c = grid_.centre_of(grid_.least_visited_around(grid_.cell_of(reference), rng_));
+std::int32_t GpfaNest::choose_cell(Vec2 reference) {
+  ++cells_assigned_;
+  return whole_grid_ ? grid_.least_visited(rng_)
+                     : grid_.least_visited_around(grid_.cell_of(reference), rng_);
+}
+
+Vec2 GpfaNest::target_of(std::int32_t cell) const {
+  const Vec2 c = grid_.centre_of(cell);
   return {std::clamp(c.x, -forage_half_m_, forage_half_m_),
           std::clamp(c.y, -forage_half_m_, forage_half_m_)};
 }
@@ -42,17 +58,22 @@ void GpfaNest::fill_snapshot(Snapshot& snapshot) const {
 
 void GpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
   cpfa_.append_extras(extras);
-  extras.emplace_back("gpfa_grid_trips", static_cast<double>(grid_trips_));
-  extras.emplace_back("gpfa_spiral_resumes", static_cast<double>(spiral_resumes_));
+  extras.emplace_back("gpfa_cells_assigned", static_cast<double>(cells_assigned_));
   extras.emplace_back("gpfa_reports", static_cast<double>(reports_));
   extras.emplace_back("gpfa_cells_visited", static_cast<double>(grid_.cells_visited()));
   extras.emplace_back("gpfa_cells", static_cast<double>(grid_.cell_count()));
+  extras.emplace_back("gpfa_cell_size_m", grid_.cell_size_m());
+  extras.emplace_back("gpfa_cells_50pct_s", milestone_s_[0]);
+  extras.emplace_back("gpfa_cells_90pct_s", milestone_s_[1]);
+  extras.emplace_back("gpfa_cells_100pct_s", milestone_s_[2]);
 }
 
 GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
     : params_(&config.gpfa),
       constants_(make_cpfa_constants(config)),
-      spiral_radius_m_(config.gpfa.spiral_radius_cells * config.gpfa.cell_size_m),
+      geometry_(gpfa_grid_geometry(config)),
+      cell_spiral_(fit_cell_spiral(geometry_.cell_m, config.gpfa)),
+      spiral_step_m_(config.gpfa.spiral_step_m > 0.0 ? config.gpfa.spiral_step_m : kUnboundedM),
       robots_(static_cast<size_t>(robots)),
       points_(static_cast<size_t>(robots * config.gpfa.max_reported_points)) {
   const std::vector<CpfaRobot> cpfa = make_cpfa_robots(config, robots);
@@ -65,6 +86,36 @@ GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
   }
 }
 
+void GpfaController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+  CpfaCounters cpfa;
+  GpfaCounters gpfa;
+  for (const GpfaRobot& r : robots_) {
+    cpfa += r.cpfa.counters;
+    gpfa.grid_trips += r.counters.grid_trips;
+    gpfa.spiral_resumes += r.counters.spiral_resumes;
+    gpfa.spirals_finished += r.counters.spirals_finished;
+    gpfa.random_walks += r.counters.random_walks;
+    gpfa.spiral_pickups += r.counters.spiral_pickups;
+    gpfa.travel_pickups += r.counters.travel_pickups;
+    gpfa.random_walk_pickups += r.counters.random_walk_pickups;
+  }
+  // Trips by kind, with CPFA's names; GPFA's uninformed trip is the grid trip (random_trips,
+  // CPFA's random boundary departure, does not occur).
+  extras.emplace_back("site_fidelity_trips", cpfa.site_fidelity_trips);
+  extras.emplace_back("pheromone_trips", cpfa.pheromone_trips);
+  extras.emplace_back("grid_trips", gpfa.grid_trips);
+  extras.emplace_back("pheromones_laid", cpfa.pheromones_laid);
+  extras.emplace_back("give_ups", cpfa.give_ups);
+  extras.emplace_back("gpfa_spiral_resumes", gpfa.spiral_resumes);
+  extras.emplace_back("gpfa_spirals_finished", gpfa.spirals_finished);
+  extras.emplace_back("gpfa_random_walks", gpfa.random_walks);
+  extras.emplace_back("gpfa_spiral_pickups", gpfa.spiral_pickups);
+  extras.emplace_back("gpfa_travel_pickups", gpfa.travel_pickups);
+  extras.emplace_back("gpfa_random_walk_pickups", gpfa.random_walk_pickups);
+  extras.emplace_back("gpfa_spiral_gap_m", cell_spiral_.gap_m);
+  extras.emplace_back("gpfa_spiral_rings", static_cast<double>(cell_spiral_.rings));
+}
+
 std::uint8_t GpfaController::state_index(std::uint32_t robot) const {
   const GpfaRobot& r = robots_[robot];
   switch (r.mode) {
@@ -75,6 +126,7 @@ std::uint8_t GpfaController::state_index(std::uint32_t robot) const {
     case GpfaMode::kCpfa:
       break;
   }
+  if (r.random_walk && r.cpfa.state == CpfaState::kSearching) return 6;
   return static_cast<std::uint8_t>(r.cpfa.state);
 }
 
@@ -96,7 +148,7 @@ bool recording(const GpfaRobot& r, const GpfaParams& p) {
     case GpfaMode::kSpiral:
       return true;
     case GpfaMode::kToCell:
-      return p.scan_while_travelling;
+      return p.report_travel;
     case GpfaMode::kCpfa:
       break;
   }
@@ -106,7 +158,9 @@ bool recording(const GpfaRobot& r, const GpfaParams& p) {
 }  // namespace
 
 /// Trajectory points while scanning: where scanning starts, every report period, and where it
-/// ends (recorded on the first tick after). A full buffer overwrites its last point.
+/// ends (recorded on the first tick after). A full buffer overwrites its last point. Points of a
+/// spiral are moved into the cell it searches: traffic or a ring along the cell's edge can take
+/// the robot across, and the neighbour was not searched.
 void GpfaController::record(std::uint32_t robot, const Perception& in) {
   GpfaRobot& r = robots_[robot];
   const bool now = recording(r, *params_);
@@ -115,10 +169,11 @@ void GpfaController::record(std::uint32_t robot, const Perception& in) {
   const bool periodic =
       now && !started && in.clock.time_s - r.last_record_s >= params_->report_period_s - 1e-9;
   r.was_scanning = now;
+  if (now) r.record_cell = r.mode == GpfaMode::kSpiral ? r.spiral_cell : -1;
   if (!(started || ended || periodic)) return;
   const std::span<Vec2> slots = buffer(robot);
   const auto slot = std::min<size_t>(static_cast<size_t>(r.points), slots.size() - 1);
-  slots[slot] = in.position;
+  slots[slot] = r.record_cell >= 0 ? geometry_.clamp_into(r.record_cell, in.position) : in.position;
   r.points = static_cast<std::int32_t>(slot + 1);
   r.last_record_s = in.clock.time_s;
 }
@@ -126,10 +181,12 @@ void GpfaController::record(std::uint32_t robot, const Perception& in) {
 /// In place of CPFA's random departure: resume the spiral a pickup interrupted, or drive to the
 /// cell the nest chooses.
 void GpfaController::grid_departure(GpfaRobot& r, const CpfaStep& s, Nest& nest) {
+  ++r.counters.grid_trips;
   if (r.spiral_pending) {
-    nest.note_resume();
+    ++r.counters.spiral_resumes;
   } else {
-    r.cell_target = nest.choose_target(r.reference);
+    r.target_cell = nest.choose_cell(r.reference);
+    r.cell_target = nest.target_of(r.target_cell);
   }
   s.out.go_to(r.cell_target, /*to_nest=*/false);
   r.cpfa.informed = false;
@@ -139,8 +196,9 @@ void GpfaController::grid_departure(GpfaRobot& r, const CpfaStep& s, Nest& nest)
 
 void GpfaController::at_nest(std::uint32_t robot, const CpfaStep& s, Nest& nest) {
   GpfaRobot& r = robots_[robot];
-  nest.report(trajectory(robot));
+  nest.report(trajectory(robot), s.in.clock.time_s);
   r.points = 0;
+  r.random_walk = false;
   if (r.cpfa.holding_food) cpfa_deliver(r.cpfa, s, nest.pheromones());
   if (!cpfa_informed_departure(r.cpfa, s, nest.pheromones())) grid_departure(r, s, nest);
   cpfa_leave_nest(r.cpfa);
@@ -148,6 +206,7 @@ void GpfaController::at_nest(std::uint32_t robot, const CpfaStep& s, Nest& nest)
 
 void GpfaController::to_cell(GpfaRobot& r, const CpfaStep& s) {
   if (params_->scan_while_travelling && s.in.clock.decision_tick() && cpfa_try_pickup(r.cpfa, s)) {
+    ++r.counters.travel_pickups;
     r.mode = GpfaMode::kCpfa;
     return;
   }
@@ -157,19 +216,23 @@ void GpfaController::to_cell(GpfaRobot& r, const CpfaStep& s) {
   if (r.spiral_pending) {
     r.spiral_pending = false;
     r.mode = GpfaMode::kSpiral;
-    r.reference = r.spiral.centre;
+    r.reference = geometry_.centre_of(r.spiral_cell);
     spiral_search_start(r.spiral, s);
   } else {
-    start_spiral(r, s, r.cell_target);
+    start_spiral(r, s);
   }
 }
 
-void GpfaController::start_spiral(GpfaRobot& r, const CpfaStep& s, Vec2 centre) {
-  r.spiral =
-      make_square_spiral(centre, params_->spiral_gap_m, spiral_radius_m_, constants_.forage_half_m);
+void GpfaController::start_spiral(GpfaRobot& r, const CpfaStep& s) {
+  // Centred on the target: the cell centre, or for a cell past the arena edge the nearest point
+  // of the forage square, from which the spiral still reaches the part of the cell inside it.
+  r.spiral_cell = r.target_cell;
+  r.spiral = make_square_spiral(r.cell_target, cell_spiral_.gap_m, cell_spiral_.radius_m,
+                                constants_.forage_half_m);
+  r.spiral.max_step_m = spiral_step_m_;
   r.spiral_pending = false;
   r.mode = GpfaMode::kSpiral;
-  r.reference = centre;
+  r.reference = geometry_.centre_of(r.spiral_cell);
   spiral_search_start(r.spiral, s);
 }
 
@@ -178,11 +241,15 @@ void GpfaController::spiral(GpfaRobot& r, const CpfaStep& s) {
     case SpiralSearchOutcome::kSearching:
       return;
     case SpiralSearchOutcome::kPickedUp:  // CPFA surveys, then returns home
+      ++r.counters.spiral_pickups;
       r.spiral_pending = params_->resume_interrupted_spiral;
       r.cell_target = s.in.position;
       break;
     case SpiralSearchOutcome::kFinished:
+      ++r.counters.spirals_finished;
       if (params_->random_walk_after_spiral) {
+        ++r.counters.random_walks;
+        r.random_walk = true;
         r.cpfa.state = CpfaState::kSearching;
         r.cpfa.search_time = 0;
         cpfa_uninformed_step(r.cpfa, s);
@@ -212,7 +279,9 @@ void GpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest,
     at_nest(robot, s, *nest);
     return;
   }
+  const bool held = r.cpfa.holding_food;
   cpfa_state_step(r.cpfa, s, nullptr);
+  if (r.random_walk && !held && r.cpfa.holding_food) ++r.counters.random_walk_pickups;
 }
 
 }  // namespace sf

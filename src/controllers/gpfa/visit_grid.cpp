@@ -14,10 +14,11 @@ constexpr double kInsideCell = 1e-9;
 
 }  // namespace
 
-VisitGrid::VisitGrid(double arena_size_m, double cell_size_m)
-    : cols_(std::max(1, static_cast<int>(std::ceil(arena_size_m / cell_size_m - 1e-9)))),
-      cell_m_(cell_size_m),
-      origin_{-0.5 * arena_size_m, -0.5 * arena_size_m},
+VisitGrid::VisitGrid(const GridGeometry& geometry)
+    : geometry_(geometry),
+      cols_(geometry.cols),
+      cell_m_(geometry.cell_m),
+      origin_(geometry.origin),
       visits_(static_cast<size_t>(cols_) * static_cast<size_t>(cols_), 0),
       stamp_(visits_.size(), 0),
       tally_stamp_(visits_.size(), 0),
@@ -27,17 +28,6 @@ VisitGrid::GridPoint VisitGrid::to_grid(Vec2 p) const {
   const double hi = static_cast<double>(cols_) - kInsideCell;
   return {std::clamp((p.x - origin_.x) / cell_m_, 0.0, hi),
           std::clamp((p.y - origin_.y) / cell_m_, 0.0, hi)};
-}
-
-std::int32_t VisitGrid::cell_of(Vec2 p) const {
-  const GridPoint g = to_grid(p);
-  return static_cast<int>(g.y) * cols_ + static_cast<int>(g.x);
-}
-
-Vec2 VisitGrid::centre_of(std::int32_t cell) const {
-  const int col = cell % cols_;
-  const int row = cell / cols_;
-  return origin_ + Vec2{(col + 0.5) * cell_m_, (row + 0.5) * cell_m_};
 }
 
 void VisitGrid::count(int col, int row, std::int32_t& counted) {
@@ -107,8 +97,15 @@ std::int32_t VisitGrid::add_points(std::span<const Vec2> points, std::int32_t mi
 
 std::int32_t VisitGrid::least_visited_around(std::int32_t cell, Rng& rng) const {
   const int col = cell % cols_, row = cell / cols_;
-  const int c0 = std::max(0, col - 1), c1 = std::min(cols_ - 1, col + 1);
-  const int r0 = std::max(0, row - 1), r1 = std::min(cols_ - 1, row + 1);
+  return least_visited_in(std::max(0, col - 1), std::min(cols_ - 1, col + 1), std::max(0, row - 1),
+                          std::min(cols_ - 1, row + 1), rng);
+}
+
+std::int32_t VisitGrid::least_visited(Rng& rng) const {
+  return least_visited_in(0, cols_ - 1, 0, cols_ - 1, rng);
+}
+
+std::int32_t VisitGrid::least_visited_in(int c0, int c1, int r0, int r1, Rng& rng) const {
   std::int32_t least = std::numeric_limits<std::int32_t>::max();
   std::uint64_t ties = 0;
   for (int r = r0; r <= r1; ++r)
@@ -121,7 +118,7 @@ std::int32_t VisitGrid::least_visited_around(std::int32_t cell, Rng& rng) const 
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c)
       if (visits_[static_cast<size_t>(r * cols_ + c)] == least && pick-- == 0) return r * cols_ + c;
-  return cell;  // unreachable: the block holds at least the cell itself
+  return r0 * cols_ + c0;  // unreachable: the block holds at least one cell
 }
 
 }  // namespace sf
