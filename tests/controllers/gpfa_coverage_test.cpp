@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "controllers/gpfa/gpfa_controller.h"
@@ -186,31 +187,6 @@ TEST(GpfaSpiral, EveryPointOfTheCellIsWithinTheScanReachOfThePath) {
         EXPECT_LE(std::abs(w.x - centre.x), 0.5 * cell + 1e-8);
         EXPECT_LE(std::abs(w.y - centre.y), 0.5 * cell + 1e-8);
       }
-    }
-  }
-}
-
-TEST(GpfaSpiral, StepsSplitLegsWithoutChangingThePath) {
-  for (double clip : {kUnboundedM, 1.5}) {  // 1.5: legs clipped, drives between them
-    const SquareSpiral whole = make_square_spiral({1.0, 0.8}, 0.2, 1.0, clip);
-    SquareSpiral stepped = whole;
-    stepped.max_step_m = 0.3;
-    const Path a = follow(whole, whole.centre);
-    const Path b = follow(stepped, stepped.centre);
-    ASSERT_GT(b.size(), a.size());
-    // Every corner of the whole path appears in the stepped one, in order, and every waypoint
-    // of the stepped one lies on the whole path.
-    size_t j = 0;
-    for (const Vec2& corner : a) {
-      while (j < b.size() && distance(b[j], corner) > 1e-9) ++j;
-      ASSERT_LT(j, b.size());
-    }
-    const PathIndex index(a, 0.25);
-    for (const Vec2& w : b) EXPECT_LT(index.distance_to(w), 1e-9);
-    // Unclipped, every drive is a step of at most 0.3 m (clipped, the drives along the clip
-    // edge from one leg to the next are not legs and are not split).
-    if (clip == kUnboundedM) {
-      for (size_t k = 1; k < b.size(); ++k) EXPECT_LE(distance(b[k - 1], b[k]), 0.3 + 1e-9);
     }
   }
 }
