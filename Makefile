@@ -1,6 +1,6 @@
 # swarmforage — two commands set everything up on a fresh Debian machine:
-#   make demo   install what is missing, build, run the default configuration
-#   make test   install, build, run every test
+#   make demo   install what swarmforage needs, build it alone, run the demo (scripts/demo.sh)
+#   make test   install the development packages too, build everything, run every test
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
 BUILD_TSAN ?= build-tsan
@@ -9,17 +9,26 @@ FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build test test-unit test-asan test-tsan fuzz demo bench bench-fidelity format format-check clean
+PREFIX     ?= /usr/local
+
+.PHONY: all deps deps-runtime configure build test test-unit test-asan test-tsan fuzz demo paper \
+        install deb bench bench-fidelity format format-check clean
 
 all: build
 
+# Development packages (tests, sanitizers, fuzzing, MPI, browser, benchmarks) on top of the
+# runtime ones; `make demo` installs the runtime ones alone.
 deps:
-	@scripts/deps.sh
+	@SF_DEPS_LOG=$(BUILD)/deps.log scripts/deps.sh dev
 
-$(BUILD)/build.ninja:
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+deps-runtime:
+	@SF_DEPS_LOG=$(BUILD)/deps.log scripts/deps.sh runtime
 
-configure: deps $(BUILD)/build.ninja
+# Every time: a build directory that `make demo` configured without tests gets them, and the
+# MPI runner is required (SF_MPI=AUTO, the CMake default, leaves it out when Open MPI is absent).
+configure: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DSF_BUILD_TESTS=ON \
+	  -DSF_BUILD_BENCH=ON -DSF_MPI=ON $(CMAKE_ARGS)
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
@@ -66,14 +75,27 @@ fuzz: deps
 
 test: test-unit test-asan test-tsan
 
-demo: build
-	scripts/demo.sh
+demo:
+	@BUILD=$(BUILD) JOBS=$(JOBS) scripts/demo.sh demo
+
+# The paper's three experiments at 50 replicates and one report with its claims checked
+# (paper-out/; docs/report.md).
+paper:
+	@BUILD=$(BUILD) JOBS=$(JOBS) scripts/demo.sh paper
+
+# The binary, the report's Python package, experiment files, man pages and bash completion
+# under PREFIX (cmake/install.cmake), and the Python module when built (docs/python.md); `make deb` packs the same into build/swarmforage_*.deb.
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+deb: build
+	cd $(BUILD) && cpack -G DEB
 
 bench: build
 	$(BUILD)/sf_bench
 
 bench-fidelity: build
-	$(BUILD)/swarmforage bench-fidelity --reference ../shared/data/argos-cpfa-random48-14x14.csv
+	$(BUILD)/swarmforage bench-fidelity
 
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i

@@ -36,7 +36,7 @@ BENCHMARK(BM_SimRobotTicks)->Arg(16)->Arg(256)->Arg(4096)->Unit(benchmark::kMill
 /// sim_s_per_s (simulated seconds per CPU second) does not depend on the run lengths.
 void BM_SimPaperRun(benchmark::State& state) {
   SimConfig c;
-  c.swarm.algorithm = static_cast<Algorithm>(state.range(0));
+  c.swarm.algorithm = static_cast<int>(state.range(0));
   std::int64_t seed = 1;
   double sim_s = 0.0;
   for (auto _ : state) {

@@ -8,15 +8,15 @@ endif()
 # Every library the parsers reach is instrumented for coverage and checked by ASan+UBSan.
 set(sf_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
                        -fno-omit-frame-pointer)
-foreach(library sf_spatial sf_world sf_motion sf_clustering sf_controllers sf_sim sf_viewer
-                sf_experiment)
+foreach(library sf_spatial sf_world sf_motion sf_clustering sf_controllers sf_sim sf_config
+                sf_viewer sf_sweep sf_cluster sf_fidelity sf_store sf_evolve sf_cli)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${sf_fuzz_sanitizers})
 endforeach()
 
 set(sf_fuzz_targets config sweep evolve override time_spec reference_csv recording)
 foreach(name ${sf_fuzz_targets})
   add_executable(sf_fuzz_${name} ${name}_fuzz.cpp)
-  target_link_libraries(sf_fuzz_${name} PRIVATE sf_experiment sf_viewer sf_sim)
+  target_link_libraries(sf_fuzz_${name} PRIVATE sf_cli)
   target_compile_options(sf_fuzz_${name} PRIVATE -fsanitize=fuzzer ${sf_fuzz_sanitizers})
   target_link_options(sf_fuzz_${name} PRIVATE -fsanitize=fuzzer ${sf_fuzz_sanitizers})
 endforeach()

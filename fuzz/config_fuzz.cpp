@@ -1,6 +1,6 @@
 // libFuzzer target: experiment files (parse_config_text + validate_config). A parsed
 // configuration must print (config_to_toml) to a file that parses back to itself.
-#include "experiment/config.h"
+#include "config/config.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // libFuzzer target: evolve files (parse_evolve_text), then the evolve hash and settings.
-#include "experiment/evolve_spec.h"
+#include "evolve/evolve_spec.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   int written = 0;
-  for (const sf::Algorithm algorithm :
-       {sf::Algorithm::kCpfa, sf::Algorithm::kGpfa, sf::Algorithm::kArpc, sf::Algorithm::kDdsa}) {
+  for (const int algorithm : {sf::algorithm_index("cpfa"), sf::algorithm_index("gpfa"),
+                              sf::algorithm_index("arpc"), sf::algorithm_index("ddsa")}) {
     sf::SimConfig config;
     config.swarm.algorithm = algorithm;
     config.swarm.robots = 4;

@@ -1,6 +1,6 @@
 // libFuzzer target: --set assignments (apply_override), one per input line, then
 // validate_config on the result.
-#include "experiment/config.h"
+#include "config/config.h"
 #include "fuzz_support.h"
 
 namespace {

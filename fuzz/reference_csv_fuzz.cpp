@@ -4,9 +4,9 @@
 #include <sstream>
 #include <string>
 
-#include "experiment/config.h"
-#include "experiment/fidelity_bench.h"
-#include "experiment/statistics.h"
+#include "config/config.h"
+#include "fidelity/fidelity_bench.h"
+#include "fidelity/statistics.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

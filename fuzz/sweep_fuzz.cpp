@@ -1,7 +1,7 @@
 // libFuzzer target: sweep files (parse_sweep_text), then for small matrices every cell's
 // validation, the sweep hash, the axes JSON and the first and last run.
-#include "experiment/sweep.h"
 #include "fuzz_support.h"
+#include "sweep/sweep.h"
 
 namespace {
 constexpr std::int64_t kMaxCellsChecked = 64;  // keeps each input fast

@@ -1,4 +1,5 @@
-"""Command line: ``report STORE --out DIR [--sweep NAME|ID] [--t-test welch|student]``.
+"""Command line: ``report STORE --out DIR [--sweep NAME|ID]... [--t-test welch|student]
+[--style FILE] [--center mean|median]``.
 
 Every failure is one line on stderr starting ``swarmforage report:``: exit status 2 for bad input
 (nothing written), 130 / 143 / 129 when SIGINT / SIGTERM / SIGHUP stopped it (the output folder
@@ -42,11 +43,17 @@ def _parser():
     report = commands.add_parser("report", help="figures and tables of one sweep of a store")
     report.add_argument("store", help="result store (SQLite) written by swarmforage sweep")
     report.add_argument("--out", required=True, help="output directory (created if needed)")
-    report.add_argument("--sweep", default=None,
-                        help="sweep name or id (required when the store holds several)")
+    report.add_argument("--sweep", action="append", default=None,
+                        help="sweep name or id (required when the store holds several); repeat "
+                             "it for one report of several sweeps")
     report.add_argument("--t-test", choices=("welch", "student"), default="welch",
                         help="t-test variant for the stars: welch (default, equal_var=False, as "
                              "the authors' scripts) or student (equal_var=True)")
+    report.add_argument("--style", default=None,
+                        help="matplotlib style file applied over the built-in paper style")
+    report.add_argument("--center", choices=("mean", "median"), default="mean",
+                        help="line centre of the any-axis figures: mean (default, 95 %% t "
+                             "band) or median (95 %% order-statistic band)")
     return parser
 
 
@@ -56,7 +63,8 @@ def run(argv):
         signal.signal(number, _on_signal)
     try:
         args = _parser().parse_args(argv)
-        report = build_report(args.store, args.out, args.sweep, welch=args.t_test == "welch")
+        report = build_report(args.store, args.out, args.sweep, welch=args.t_test == "welch",
+                              style=args.style, center=args.center)
         for number in STOP_SIGNALS:  # the report is in place: a late signal changes nothing
             signal.signal(number, signal.SIG_IGN)
     except ReportError as error:

@@ -1,9 +1,11 @@
-"""Experiment I style: time to 100 % per number of resources, notched boxes with t-test stars."""
+"""Experiment I preset (the paper's Fig. 3): time to collect 100 % per number of resources, one
+panel per distribution, notched boxes with t-test stars."""
 
 from swarmforage_analysis.comparisons import t_test_name
 from swarmforage_analysis.document import Figure, Section
+from swarmforage_analysis.labels import algorithm_name
 from swarmforage_analysis.model import (COUNT, MEASURE_PICKUP, cap_facets, facet_slug,
-                                        facet_title, facets)
+                                        facet_title, facets, title_of)
 from swarmforage_analysis.plots import grouped_boxplot, new_figure
 from swarmforage_analysis.render import save_figure
 
@@ -14,8 +16,8 @@ BOX_NOTE = ("notch = median ± 1.57·IQR/√n, the 95 % CI of the median (matplo
 
 def measure_label(design):
     if design.measure == MEASURE_PICKUP:
-        return "time to pick up 100 % of resources (s)"
-    return "completion time, last delivery (s)"
+        return "Time to collect 100 % (s)"
+    return "Completion time, last delivery (s)"
 
 
 def stars_lookup(comparisons, facet, x_column):
@@ -29,16 +31,20 @@ def stars_lookup(comparisons, facet, x_column):
             for _, r in rows.iterrows()}
 
 
-def boxplot_figure(group, facet, design, comparisons, x_column, x_label, out_dir, stem):
-    """Saves the grouped notched box plot of one facet as <stem>.png/.svg."""
+def boxplot_figure(group, facet, design, comparisons, x_column, x_label, out_dir, stem,
+                   x_labels=None):
+    """Saves the grouped notched box plot of one facet as <stem>.png/.svg/.pdf."""
     fig, ax = new_figure()
     grouped_boxplot(ax, group, x_column, design.algorithms,
-                    stars_lookup(comparisons, facet, x_column))
+                    stars_lookup(comparisons, facet, x_column), x_labels=x_labels)
     ax.set_xlabel(x_label)
     ax.set_ylabel(measure_label(design))
-    ax.set_title(f"{facet_title(facet)} (n = {len(group)} runs)", fontsize=10)
-    ax.grid(axis="y", alpha=0.3)
+    ax.set_title(title_of(facet, group))
     save_figure(fig, out_dir, stem)
+
+
+def algorithm_list(design):
+    return ", ".join(algorithm_name(a) for a in design.algorithms)
 
 
 def boxplot_caption(what, group, design, welch, x_name):
@@ -49,26 +55,27 @@ def boxplot_caption(what, group, design, welch, x_name):
     censored = (f" {n_censored} run(s) did not reach 100 % and are drawn at their sim_time_s "
                 "(black ×), i.e. censored." if n_censored else " Every run reached 100 %.")
     return (f"{what}: notched box plots of the {design.measure} per {x_name}, algorithms side "
-            f"by side ({', '.join(design.algorithms)}; n = {len(group)} runs); {BOX_NOTE}."
+            f"by side ({algorithm_list(design)}; n = {len(group)} runs); {BOX_NOTE}."
             + stars + censored)
 
 
 def exp1_section(done, design, comparisons, out_dir, welch):
-    section = Section("Experiment I: time to 100 % vs number of resources")
+    section = Section("Experiment I: time to collect 100 % vs number of resources")
     notes = []
     groups = cap_facets(facets(done, [c for c in design.cell_columns if c != COUNT]), notes,
                         "Experiment I")
     if len(design.algorithms) < 2:
-        section.text(f"The sweep runs one algorithm ({design.algorithms[0]}): the boxes are "
+        section.text(f"The sweep runs one algorithm ({algorithm_list(design)}): the boxes are "
                      "shown without significance stars.")
     for facet, group in groups:
         stem = f"exp1_boxplot_{facet_slug(facet)}"
-        boxplot_figure(group, facet, design, comparisons, COUNT, "number of resources", out_dir,
+        boxplot_figure(group, facet, design, comparisons, COUNT, "Number of resources", out_dir,
                        stem)
-        section.add(Figure(stem, boxplot_caption(f"Experiment I, {facet_title(facet)}", group,
-                                                 design, welch, "number of resources")))
+        section.add(Figure(stem, boxplot_caption(f"Experiment I (the paper's Fig. 3), "
+                                                 f"{facet_title(facet)}", group, design, welch,
+                                                 "number of resources")))
     for note in notes:
         section.text(note)
     section.text("The paper prints no numbers for Experiment I (its Figure 3 is box plots "
-                 "only), so there is no published column to compare with here.")
+                 "only); its claims about it are checked in the paper-claims table.")
     return section

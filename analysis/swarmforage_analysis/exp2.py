@@ -1,15 +1,16 @@
 """Experiment II style: milestone curves and the final-phase intervals (the paper's Table 2)."""
 
-import numpy as np
+import itertools
+
 import pandas as pd
 
 from swarmforage_analysis import paper_values, stats
 from swarmforage_analysis.document import Figure, Section, Table
-from swarmforage_analysis.model import (ARENA, COUNT, DISTRIBUTION, ROBOTS, cap_facets,
-                                        constant_value, facet_slug, facet_title, facets,
-                                        milestone_table)
-from swarmforage_analysis.plots import milestone_curves, new_figure
-from swarmforage_analysis.render import save_figure
+from swarmforage_analysis.model import (ARENA, COUNT, DISTRIBUTION, MILESTONE_STEPS, ROBOTS,
+                                        cap_facets, constant_value, facet_slug, facet_title,
+                                        facets, milestone_table, title_of)
+from swarmforage_analysis.plots import grouped_boxplot, new_figure
+from swarmforage_analysis.render import PRINT_WIDTH_IN, save_figure
 
 INTERVALS = (("80_90", 8, 9), ("90_100", 9, 10))  # name, from milestone k, to milestone k
 
@@ -78,31 +79,64 @@ def table2_rows(intervals, done, design):
     return pd.DataFrame(rows)
 
 
-def _curves(group, times, design):
-    curves = {}
-    for algorithm in design.algorithms:
-        runs = group[group["algorithm"] == algorithm]
-        if runs.empty:
-            continue
-        matrix = times.loc[runs.index].to_numpy(dtype=float)
-        fill = np.repeat(runs["sim_time_s"].to_numpy(dtype=float)[:, None], matrix.shape[1], 1)
-        curves[algorithm] = np.where(np.isnan(matrix), fill, matrix)
-    return curves
+def milestone_frame(group, times, design):
+    """Long frame: one row per run and milestone k (time, censored at sim_time_s if the run
+    did not reach it), for the box plots and tests."""
+    rows = []
+    for k in MILESTONE_STEPS:
+        reached = times.loc[group.index, k]
+        rows.append(pd.DataFrame({
+            "run_id": group["run_id"].to_numpy(), "algorithm": group["algorithm"].to_numpy(),
+            "replicate": group["replicate"].to_numpy(), "seed": group["seed"].to_numpy(),
+            "milestone": k, "time_s": reached.fillna(group["sim_time_s"]).to_numpy(dtype=float),
+            "censored": reached.isna().to_numpy()}))
+    return pd.concat(rows, ignore_index=True)
 
 
-def _curve_figure(group, times, facet, design, out_dir):
+def milestone_tests(long, facet, design, welch):
+    """t-test (the paper's stars), Mann-Whitney per milestone and algorithm pair."""
+    rows = []
+    present = [a for a in design.algorithms if (long["algorithm"] == a).any()]
+    for k in MILESTONE_STEPS:
+        at = long[long["milestone"] == k]
+        for first, second in itertools.combinations(present, 2):
+            a = at.loc[at["algorithm"] == first, "time_s"]
+            b = at.loc[at["algorithm"] == second, "time_s"]
+            _, t_p = stats.t_test(a, b, welch=welch)
+            _, u_p = stats.mann_whitney(a, b)
+            rows.append(dict(facet, milestone_pct=10 * k, algorithm_a=first, algorithm_b=second,
+                             n_a=len(a), n_b=len(b), mean_a_s=a.mean(), mean_b_s=b.mean(),
+                             median_a_s=a.median(), median_b_s=b.median(), t_test_p=t_p,
+                             stars=stats.significance_stars(t_p), mann_whitney_p=u_p))
+    return rows
+
+
+def _curve_figure(group, times, facet, design, out_dir, welch):
+    """The paper's Fig. 4 layout: per milestone (10 %, ..., 100 %), notched boxes of the time
+    to reach it per algorithm, with the t-test stars between each pair."""
     stem = f"exp2_milestones_{facet_slug(facet)}"
-    fig, ax = new_figure(7.0, 4.5)
-    milestone_curves(ax, _curves(group, times, design), design.algorithms)
-    ax.set_ylabel(f"time to reach the {design.milestone_kind} milestone (s)")
-    ax.set_title(f"{facet_title(facet)} (n = {len(group)} runs)", fontsize=10)
+    long = milestone_frame(group, times, design)
+    tests = milestone_tests(long, facet, design, welch)
+    stars = {(r["milestone_pct"] // 10, r["algorithm_a"], r["algorithm_b"]): r["stars"]
+             for r in tests} if len(design.algorithms) > 1 else {}
+    fig, ax = new_figure(PRINT_WIDTH_IN * 1.45, 3.1)
+    grouped_boxplot(ax, long, "milestone", design.algorithms, stars, value="time_s",
+                    x_labels=lambda ks: [f"{10 * k} %" for k in ks])
+    ax.set_xlabel(f"Resources {'picked up' if design.milestone_kind == 'pickup' else 'delivered'}")
+    ax.set_ylabel("Time to reach the milestone (s)")
+    ax.set_title(title_of(facet, group))
     save_figure(fig, out_dir, stem)
-    n_missing = int(times.loc[group.index].isna().to_numpy().sum())
+    n_missing = int(long["censored"].sum())
     censored = (f" {n_missing} milestone time(s) were not reached and are drawn at the run's "
-                "sim_time_s (censored)." if n_missing else "")
-    return Figure(stem, f"Experiment II, {facet_title(facet)}: time to reach each 10 % "
-                  f"{design.milestone_kind} milestone (10 %, 20 %, …, 100 %); line = median over "
-                  "runs, band = interquartile range, per algorithm." + censored)
+                "sim_time_s (black ×, censored)." if n_missing else "")
+    star_text = (" Brackets: t-test between each pair of algorithms at each milestone "
+                 "(*** p<0.001, ** p<0.01, * p<0.05, - n.s.); all p-values in "
+                 "exp2_milestone_tests.csv." if stars else "")
+    figure = Figure(stem, f"Experiment II (the paper's Fig. 4), {facet_title(facet)}: time to "
+                    f"reach each 10 % {design.milestone_kind} milestone (10 %, 20 %, …, 100 %), "
+                    "notched box plots per algorithm (notch = 95 % CI of the median)."
+                    + star_text + censored)
+    return figure, tests
 
 
 def _paper_setting_note(done):
@@ -138,12 +172,16 @@ def _left_out_note(table2):
     return ("Table 2 leaves out " + ", ".join(parts) + ": those runs did not reach both "
             "milestones before the time limit, and their intervals, longer than any counted, are "
             "missing from the means, which therefore understate the final phase.")
+MILESTONE_TESTS_CAPTION = (
+    "Per milestone and pair of algorithms: the t-test behind the stars of the milestone "
+    "figures (scipy.stats.ttest_ind) and the Mann–Whitney U test, on the time to reach the "
+    "milestone (censored at sim_time_s when not reached).")
 INTERVALS_CAPTION = (
     "Final-phase intervals per algorithm (s): per-run difference of milestone times, then "
     "mean, median and sd over the n runs that reached both milestones ({kind} milestones).")
 
 
-def exp2_section(data, done, design, out_dir):
+def exp2_section(data, done, design, out_dir, welch=True):
     section = Section("Experiment II: milestones and the final collection phase")
     if not design.milestone_kind:
         section.text("The store holds no milestones for this sweep: no milestone curves and "
@@ -153,8 +191,14 @@ def exp2_section(data, done, design, out_dir):
         section.text("No pickup milestones are stored; delivery milestones are used instead.")
     times = run_milestones(data, done, design.milestone_kind)
     notes = []
+    tests = []
     for facet, group in cap_facets(facets(done, design.cell_columns), notes, "Experiment II"):
-        section.add(_curve_figure(group, times, facet, design, out_dir))
+        figure, rows = _curve_figure(group, times, facet, design, out_dir, welch)
+        section.add(figure)
+        tests += rows
+    if len(design.algorithms) > 1:
+        section.add(Table("exp2_milestone_tests", MILESTONE_TESTS_CAPTION, pd.DataFrame(tests),
+                          max_rows=0))
     intervals = interval_rows(done, times, design)
     section.add(Table("exp2_intervals", INTERVALS_CAPTION.format(kind=design.milestone_kind),
                       intervals))

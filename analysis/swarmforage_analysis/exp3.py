@@ -8,9 +8,9 @@ from swarmforage_analysis import paper_values, stats
 from swarmforage_analysis.document import Figure, Section, Table
 from swarmforage_analysis.exp1 import boxplot_caption, boxplot_figure, measure_label
 from swarmforage_analysis.model import (ARENA, COUNT, DISTRIBUTION, cap_facets, constant_value,
-                                        facet_slug, facet_title, facets)
-from swarmforage_analysis.plots import new_figure, scaling_points
-from swarmforage_analysis.render import save_figure
+                                        facet_slug, facet_title, facets, format_value, title_of)
+from swarmforage_analysis.plots import new_figure, scaling_points, slope_comparison
+from swarmforage_analysis.render import PRINT_WIDTH_IN, save_figure
 
 STEP_M = paper_values.EXP3_STEP_M
 
@@ -41,24 +41,39 @@ def slope_rows(group, facet, fits):
 
 def _scaling_figure(group, facet, design, fits, out_dir):
     stem = f"exp3_scaling_{facet_slug(facet)}"
-    fig, ax = new_figure(7.0, 4.5)
-    scaling_points(ax, group, design.algorithms, fits, STEP_M)
+    fig, ax = new_figure(PRINT_WIDTH_IN, 3.0)
+    scaling_points(ax, group, design.algorithms, fits, STEP_M,
+                   paper_values.EXP3_SLOPE_PER_2M_STEP_S)
     ax.set_ylabel(measure_label(design))
-    ax.set_title(f"{facet_title(facet)} (n = {len(group)} runs)", fontsize=10)
+    ax.set_title(title_of(facet, group))
     save_figure(fig, out_dir, stem)
     n_censored = int(group["censored"].sum())
     censored = (f" {n_censored} run(s) did not reach 100 % and enter at their sim_time_s "
                 "(censored)." if n_censored else "")
-    return Figure(stem, f"Experiment III, {facet_title(facet)}: {design.measure} vs arena side; "
-                  "points = median, bars = interquartile range per algorithm and size; lines = "
-                  "OLS fit over all runs, legend = slope per 2×2 m step (see exp3_slopes.csv for "
-                  "the 95 % CI)." + censored)
+    return Figure(stem, f"Experiment III (the paper's Fig. 5), {facet_title(facet)}: "
+                  f"{design.measure} vs arena side; points = median, bars = interquartile range "
+                  "per algorithm and size; solid lines = our least-squares fit over all runs "
+                  "(scipy.stats.linregress), dashed = the paper's slope (ARPC 404 s, GPFA 519 s "
+                  "per 2×2 m step) drawn through our line's centre; legend = slopes per 2×2 m "
+                  "step (95 % CIs in exp3_slopes.csv)." + censored)
+
+
+def _slope_figure(rows, facet, design, out_dir, group):
+    stem = f"exp3_slopes_{facet_slug(facet)}"
+    fig, ax = new_figure(PRINT_WIDTH_IN * 0.62, 2.6)
+    slope_comparison(ax, rows, design.algorithms)
+    ax.set_title(title_of(facet, group))
+    save_figure(fig, out_dir, stem)
+    return Figure(stem, f"Experiment III, {facet_title(facet)}: extra time to collect 100 % per "
+                  "2×2 m step of the arena, ours (slope of scipy.stats.linregress over all runs, "
+                  "95 % CI = slope ± t(0.975, n−2)·stderr) beside the paper's (§6.3; CPFA not "
+                  "published).")
 
 
 SLOPES_CAPTION = (
-    "OLS fit of the {measure} on the arena side over all runs of each algorithm: slope per metre "
-    "and per 2×2 m step (= 2 × slope per metre), 95 % CI from the t distribution with n−2 degrees "
-    "of freedom on the slope's standard error; paper_slope_per_2m_step_s: the paper's §6.3 "
+    "Least-squares fit (scipy.stats.linregress) of the {measure} on the arena side over all runs "
+    "of each algorithm: slope per metre and per 2×2 m step (= 2 × slope per metre), 95 % CI = "
+    "slope ± t(0.975, n−2) × linregress's stderr; paper_slope_per_2m_step_s: the paper's §6.3 "
     "(ARPC 404 s, GPFA 519 s; CPFA not published). With the same number of runs per size the "
     "slope equals the slope through the per-size means.")
 
@@ -76,17 +91,24 @@ def _paper_setting_note(done):
 
 
 def exp3_section(done, design, comparisons, out_dir, welch):
-    section = Section("Experiment III: time to 100 % vs arena size")
+    section = Section("Experiment III: time to collect 100 % vs arena size")
     notes, rows = [], []
     facet_columns = [c for c in design.cell_columns if c != ARENA]
     for facet, group in cap_facets(facets(done, facet_columns), notes, "Experiment III"):
         fits = fit_slopes(group, design)
         section.add(_scaling_figure(group, facet, design, fits, out_dir))
         stem = f"exp3_boxplot_{facet_slug(facet)}"
-        boxplot_figure(group, facet, design, comparisons, ARENA, "arena side (m)", out_dir, stem)
+        boxplot_figure(group, facet, design, comparisons, ARENA, "Arena size (m)", out_dir, stem,
+                       x_labels=lambda sizes: [f"{format_value(x)}×{format_value(x)}"
+                                               for x in sizes])
         section.add(Figure(stem, boxplot_caption(f"Experiment III, {facet_title(facet)}", group,
                                                  design, welch, "arena size")))
-        rows += slope_rows(group, facet, fits)
+        facet_rows = slope_rows(group, facet, fits)
+        if any(math.isfinite(r["slope_per_2m_step_s"]) for r in facet_rows):
+            section.add(_slope_figure([r for r in facet_rows
+                                       if math.isfinite(r["slope_per_2m_step_s"])], facet,
+                                      design, out_dir, group))
+        rows += facet_rows
         short = [a for a in fits if group.loc[group["algorithm"] == a, ARENA].nunique() < 2]
         if short:
             notes.append(f"{facet_title(facet)}: {', '.join(short)} ran at fewer than 2 arena "

@@ -166,7 +166,19 @@ def format_value(value):
 
 
 def facet_title(facet):
-    return ", ".join(f"{k} = {format_value(v)}" for k, v in facet.items()) or "all runs"
+    """Human title of a facet: 'Clustered distribution', '48 resources, 16 robots'."""
+    from swarmforage_analysis.labels import facet_title as human  # noqa: PLC0415
+    return human(facet)
+
+
+def title_of(facet, frame):
+    """facet_title, or for the empty facet (no other axis varies) the sweep's setting, e.g.
+    'Random distribution, 48 resources, 16 robots'."""
+    if facet:
+        return facet_title(facet)
+    constants = {c: constant_value(frame, c) for c in (DISTRIBUTION, COUNT, ARENA, ROBOTS)}
+    constants = {c: v for c, v in constants.items() if v is not None}
+    return facet_title(constants) if constants else "All runs"
 
 
 def facet_slug(facet):

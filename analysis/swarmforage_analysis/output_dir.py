@@ -62,9 +62,32 @@ def manifest_of(directory):
 
 
 def foreign_entries(directory):
-    """Entries of `directory` that no previous report wrote, sorted."""
-    allowed = manifest_of(directory) | {MANIFEST}
-    return sorted(name for name in os.listdir(directory) if name not in allowed)
+    """Entries of `directory` that no previous report wrote, sorted (a report of several
+    sweeps lists the files of its subfolders as 'folder/name')."""
+    listed = manifest_of(directory)
+    allowed = listed | {MANIFEST} | {name.split("/")[0] + "/" for name in listed if "/" in name}
+    foreign = []
+    for name in sorted(os.listdir(directory)):
+        if name in allowed:
+            continue
+        if name + "/" in allowed and os.path.isdir(os.path.join(directory, name)):
+            foreign += [f"{name}/{inner}" for inner in sorted(os.listdir(os.path.join(directory, name)))
+                        if f"{name}/{inner}" not in listed]
+            continue
+        foreign.append(name)
+    return foreign
+
+
+def _written_files(directory):
+    """Every file below `directory` as a relative path with '/' (subfolders one level deep)."""
+    names = []
+    for name in sorted(os.listdir(directory)):
+        path = os.path.join(directory, name)
+        if os.path.isdir(path) and not os.path.islink(path):
+            names += [f"{name}/{inner}" for inner in sorted(os.listdir(path))]
+        elif name != MANIFEST:
+            names.append(name)
+    return names
 
 
 def _exchange(a, b):
@@ -123,7 +146,7 @@ class Staging:
 
     def commit(self):
         """Lists what was written in the manifest, then puts the folder in place."""
-        names = sorted(n for n in os.listdir(self.path) if n != MANIFEST)
+        names = _written_files(self.path)
         with open(os.path.join(self.path, MANIFEST), "w", encoding="utf-8") as handle:
             handle.write("".join(name + "\n" for name in names))
         if not os.path.lexists(self.target) or not os.listdir(self.target):
@@ -142,10 +165,16 @@ class Staging:
         # self.path now holds the previous report: remove what its manifest lists, and the
         # folder if nothing else appeared in it meanwhile.
         previous = self.path
-        for name in manifest_of(previous) | {MANIFEST}:
+        listed = manifest_of(previous)
+        for name in listed | {MANIFEST}:
             entry = os.path.join(previous, name)
             if os.path.isfile(entry) or os.path.islink(entry):
                 os.remove(entry)
+        for folder in sorted({name.split("/")[0] for name in listed if "/" in name}):
+            try:
+                os.rmdir(os.path.join(previous, folder))
+            except OSError:
+                pass
         try:
             os.rmdir(previous)
         except OSError:

@@ -50,11 +50,16 @@ def t_test(a, b, welch=True):
 
 
 def mann_whitney(a, b):
-    """scipy.stats.mannwhitneyu, two-sided. Returns (U of the first sample, p)."""
+    """scipy.stats.mannwhitneyu, two-sided, method="asymptotic" (normal approximation with the
+    tie and continuity corrections): the same test as the C++ sf::mann_whitney_u behind
+    bench-fidelity, so both give the same p for the same data (tests/data/mann_whitney.json).
+    Returns (U of the first sample, p)."""
     a, b = _clean(a), _clean(b)
     if len(a) < 1 or len(b) < 1:
         return math.nan, math.nan
-    result = sps.mannwhitneyu(a, b, alternative="two-sided")
+    if np.ptp(np.concatenate([a, b])) == 0:  # every value tied: no evidence either way
+        return float(len(a) * len(b) / 2.0), 1.0
+    result = sps.mannwhitneyu(a, b, alternative="two-sided", method="asymptotic")
     return float(result.statistic), float(result.pvalue)
 
 
@@ -98,7 +103,8 @@ class OlsFit:
 
 
 def ols_fit(x, y, confidence=CONFIDENCE):
-    """Ordinary least squares of y on x; CI = slope +/- t_{(1+c)/2, n-2} * SE(slope).
+    """Least-squares line of y on x by scipy.stats.linregress; the slope's CI is
+    slope +/- t_{(1+c)/2, n-2} * stderr (linregress's standard error of the slope).
 
     Needs at least 2 distinct x; the CI needs n >= 3 (NaN otherwise).
     """
@@ -108,19 +114,93 @@ def ols_fit(x, y, confidence=CONFIDENCE):
     n = len(x)
     if n < 2 or np.ptp(x) == 0:
         return OlsFit(n, math.nan, math.nan, math.nan, math.nan, math.nan, math.nan)
-    x_mean, y_mean = x.mean(), y.mean()
-    sxx = float(np.sum((x - x_mean) ** 2))
-    slope = float(np.sum((x - x_mean) * (y - y_mean)) / sxx)
-    intercept = float(y_mean - slope * x_mean)
-    residual_ss = float(np.sum((y - intercept - slope * x) ** 2))
-    total_ss = float(np.sum((y - y_mean) ** 2))
-    r_squared = 1.0 - residual_ss / total_ss if total_ss > 0 else math.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # constant y: r is undefined, the slope is 0
+        result = sps.linregress(x, y)
+    slope, intercept = float(result.slope), float(result.intercept)
+    r_squared = float(result.rvalue) ** 2 if np.ptp(y) > 0 else math.nan
     if n < 3:
         return OlsFit(n, slope, intercept, math.nan, math.nan, math.nan, r_squared)
-    slope_se = math.sqrt(residual_ss / (n - 2) / sxx)
+    slope_se = float(result.stderr)
     t_crit = float(sps.t.ppf(0.5 + confidence / 2.0, n - 2))
     return OlsFit(n, slope, intercept, slope_se, slope - t_crit * slope_se,
                   slope + t_crit * slope_se, r_squared)
+
+
+def slope_difference(fit_a, fit_b, confidence=CONFIDENCE):
+    """(difference a - b, CI low, CI high) of two independent fits' slopes: SE = sqrt(se_a^2 +
+    se_b^2), t with n_a + n_b - 4 degrees of freedom."""
+    if not (math.isfinite(fit_a.slope_se) and math.isfinite(fit_b.slope_se)):
+        return math.nan, math.nan, math.nan
+    difference = fit_a.slope - fit_b.slope
+    se = math.hypot(fit_a.slope_se, fit_b.slope_se)
+    t_crit = float(sps.t.ppf(0.5 + confidence / 2.0, fit_a.n + fit_b.n - 4))
+    return difference, difference - t_crit * se, difference + t_crit * se
+
+
+def mean_interval(values, confidence=CONFIDENCE):
+    """(mean, low, high): the t interval of the mean; NaN limits with fewer than 2 values."""
+    values = _clean(values)
+    if len(values) == 0:
+        return math.nan, math.nan, math.nan
+    mean = float(values.mean())
+    if len(values) < 2:
+        return mean, math.nan, math.nan
+    half = float(sps.t.ppf(0.5 + confidence / 2.0, len(values) - 1)) * float(
+        values.std(ddof=1)) / math.sqrt(len(values))
+    return mean, mean - half, mean + half
+
+
+def median_interval(values, confidence=CONFIDENCE):
+    """(median, low, high): the distribution-free interval of the median from order
+    statistics (binomial, at least `confidence` coverage); NaN limits when n is too small."""
+    values = np.sort(_clean(values))
+    n = len(values)
+    if n == 0:
+        return math.nan, math.nan, math.nan
+    median = float(np.median(values))
+    alpha = 1.0 - confidence
+    # largest k with P(Binomial(n, 1/2) < k) <= alpha / 2: the interval is [x_(k), x_(n+1-k)]
+    k = int(sps.binom.ppf(alpha / 2.0, n, 0.5))
+    while k > 0 and sps.binom.cdf(k - 1, n, 0.5) > alpha / 2.0:
+        k -= 1
+    if k < 1:
+        return median, math.nan, math.nan
+    return median, float(values[k - 1]), float(values[n - k])
+
+
+BOOTSTRAP_RESAMPLES = 2000
+BOOTSTRAP_SEED = 20251
+
+
+def bootstrap_interval(statistic, samples, confidence=CONFIDENCE,
+                       resamples=BOOTSTRAP_RESAMPLES, seed=BOOTSTRAP_SEED):
+    """(estimate, low, high): `statistic(*samples)` and its percentile bootstrap interval, each
+    sample resampled with replacement on its own (independent groups). Deterministic (fixed
+    seed), so the same store gives the same report."""
+    samples = [_clean(sample) for sample in samples]
+    if any(len(sample) == 0 for sample in samples):
+        return math.nan, math.nan, math.nan
+    estimate = float(statistic(*samples))
+    if any(len(sample) < 2 for sample in samples):
+        return estimate, math.nan, math.nan
+    rng = np.random.default_rng(seed)
+    draws = [sample[rng.integers(0, len(sample), size=(resamples, len(sample)))]
+             for sample in samples]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        values = np.asarray(statistic(*draws, axis=1), dtype=float)
+    values = values[np.isfinite(values)]
+    if len(values) == 0:
+        return estimate, math.nan, math.nan
+    tail = (1.0 - confidence) / 2.0 * 100.0
+    low, high = np.percentile(values, [tail, 100.0 - tail])
+    return estimate, float(low), float(high)
+
+
+def relative_difference_pct(a, b, axis=None):
+    """(mean(a) - mean(b)) / mean(b) * 100 %, vectorised over resamples with axis=1."""
+    mean_a, mean_b = np.mean(a, axis=axis), np.mean(b, axis=axis)
+    return (mean_a - mean_b) / mean_b * 100.0
 
 
 def endgame_improvement_pct(gpfa_90_100_s, arpc_90_100_s):

@@ -41,6 +41,9 @@ class SweepData:
     milestones: pd.DataFrame
     schema_version: str
     notes: list = field(default_factory=list)
+    timeseries: pd.DataFrame = None  # run_id, time_s, picked_up, collected (None: no table)
+    pickups: pd.DataFrame = None     # run_id, idx, time_s
+    builds: list = field(default_factory=list)  # (build described, runs it wrote), see _builds
 
     def __post_init__(self):
         self.n_stored_runs = len(self.runs)  # before any de-duplication
@@ -180,10 +183,33 @@ def load_sweep(connection, info):
     _check_runs(runs)
     milestones = _load_milestones(connection, info.sweep_id)
     _check_milestones(milestones)
-    data = SweepData(info, runs, milestones, _schema_version(connection))
+    data = SweepData(info, runs, milestones, _schema_version(connection),
+                     builds=_builds(connection, info.sweep_id))
+    data.timeseries = _load_timeseries(connection, info.sweep_id)
+    data.pickups = _load_pickups(connection, info.sweep_id)
     if data.milestones.empty:
         data.notes.append("The store holds no milestones for this sweep.")
+    if len(data.builds) > 1:
+        listing = "; ".join(f"{n} run(s) from {build}" for build, n in data.builds)
+        data.notes.append(f"Warning: the runs of this sweep come from {len(data.builds)} builds of "
+                          f"swarmforage ({listing}); results of different builds may differ.")
     return data
+
+
+def _builds(connection, sweep_id):
+    """[(build described, runs it wrote)] of the sweep's runs (tables builds and run_builds);
+    runs without a mark (a store older than them) count as "a build not recorded"."""
+    query = ("SELECT b.version, b.git, b.compiler, b.build_type, COUNT(*) FROM runs r "
+             "LEFT JOIN run_builds m ON m.run_id = r.run_id "
+             "LEFT JOIN builds b ON b.build_id = m.build_id "
+             "WHERE r.sweep_id = ? GROUP BY b.build_id ORDER BY MIN(r.run_index)")
+    try:
+        rows = connection.execute(query, (sweep_id,)).fetchall()
+    except sqlite3.Error:  # a store written before builds were recorded
+        rows = connection.execute("SELECT NULL, NULL, NULL, NULL, COUNT(*) FROM runs "
+                                  "WHERE sweep_id = ?", (sweep_id,)).fetchall()
+    return [(f"swarmforage {v} (git {g}, {c}, {t})" if v is not None else "a build not recorded",
+             n) for v, g, c, t, n in rows if n]
 
 
 def _bad_value(table, column, frame, mask, expected):
@@ -243,9 +269,106 @@ def _load_milestones(connection, sweep_id):
         return pd.DataFrame(columns=["run_id", "kind", "fraction", "time_s"])
 
 
+TIMESERIES_COLUMNS = ("run_id", "time_s", "picked_up", "collected")
+
+
+def _load_timeseries(connection, sweep_id):
+    """The sweep's time series (the columns the report draws), or None when the store has no
+    timeseries table (schema version 1)."""
+    exists = connection.execute("SELECT 1 FROM sqlite_master WHERE type='table' AND "
+                                "name='timeseries'").fetchone()
+    if not exists:
+        return None
+    query = ("SELECT t.run_id, t.time_s, t.picked_up, t.collected FROM timeseries t "
+             "JOIN runs r ON r.run_id = t.run_id WHERE r.sweep_id = ? ORDER BY t.run_id, t.time_s")
+    try:
+        frame = pd.read_sql_query(query, connection, params=(sweep_id,))
+    except (sqlite3.Error, pd.errors.DatabaseError) as error:
+        raise ReportError(f"timeseries table unreadable: {error}") from None
+    for column in TIMESERIES_COLUMNS:
+        _numeric(frame, column, "timeseries", nullable=False, integer=column != "time_s")
+    return frame
+
+
+def _load_pickups(connection, sweep_id):
+    query = ("SELECT p.run_id, p.idx, p.time_s FROM pickups p JOIN runs r ON r.run_id = p.run_id "
+             "WHERE r.sweep_id = ? ORDER BY p.run_id, p.idx")
+    try:
+        frame = pd.read_sql_query(query, connection, params=(sweep_id,))
+    except (sqlite3.Error, pd.errors.DatabaseError):
+        return pd.DataFrame(columns=["run_id", "idx", "time_s"])
+    for column in ("run_id", "idx", "time_s"):
+        _numeric(frame, column, "pickups", nullable=False, integer=column != "time_s")
+    return frame
+
+
 def _schema_version(connection):
     try:
         row = connection.execute("SELECT value FROM meta WHERE key='schema_version'").fetchone()
     except sqlite3.Error:
         return "unknown"
     return row[0] if row else "unknown"
+
+
+EVENT_TABLES = ("pickups", "deliveries")
+
+
+def load_event_times(connection, sweep_id, table):
+    """The pickup or delivery times of one sweep's runs: run_id, idx (0-based, time order),
+    time_s, ordered by run and idx. ReportError if the table is unreadable."""
+    if table not in EVENT_TABLES:
+        raise ValueError(f"table: expected one of {', '.join(EVENT_TABLES)}, got {table!r}")
+    query = (f"SELECT e.run_id, e.idx, e.time_s FROM {table} e JOIN runs r ON r.run_id = e.run_id "
+             "WHERE r.sweep_id = ? ORDER BY e.run_id, e.idx")
+    try:
+        return pd.read_sql_query(query, connection, params=(sweep_id,))
+    except (sqlite3.Error, pd.errors.DatabaseError) as error:
+        raise ReportError(f"{table} table unreadable: {error}") from None
+
+
+@dataclass
+class Store:
+    """A result store as pandas frames: every sweep (or the one asked for) with its runs (every
+    column of the runs table: one per configuration key, docs/store-schema.md), milestones
+    (run_id, kind, fraction, time_s) and pickup and delivery times (run_id, idx, time_s)."""
+
+    path: str
+    sweeps: list
+    runs: pd.DataFrame
+    milestones: pd.DataFrame
+    pickups: pd.DataFrame
+    deliveries: pd.DataFrame
+    schema_version: str
+
+
+def load(path, sweep=None):
+    """Reads the store at `path` in one read transaction: every sweep, or only `sweep` (a name
+    or an id, as `report --sweep`). ReportError, its message starting with the store's name,
+    on any bad input (missing file, not a store, unknown sweep, damaged values)."""
+    connection = open_store(path)
+    try:
+        sweeps = list_sweeps(connection)
+        if sweep is not None:
+            sweeps = [select_sweep(sweeps, str(sweep))]
+        parts = [load_sweep(connection, info) for info in sweeps]
+        events = {table: [load_event_times(connection, info.sweep_id, table) for info in sweeps]
+                  for table in EVENT_TABLES}
+        version = _schema_version(connection)
+    except ReportError as error:
+        raise ReportError(f"{quote(path)}: {error}") from None
+    finally:
+        connection.close()
+    return Store(path=path, sweeps=sweeps,
+                 runs=_concat([p.runs for p in parts], ["run_id", "sweep_id", "run_index"]),
+                 milestones=_concat([p.milestones for p in parts],
+                                    ["run_id", "kind", "fraction", "time_s"]),
+                 pickups=_concat(events["pickups"], ["run_id", "idx", "time_s"]),
+                 deliveries=_concat(events["deliveries"], ["run_id", "idx", "time_s"]),
+                 schema_version=version)
+
+
+def _concat(frames, empty_columns):
+    frames = [f for f in frames if not f.empty]
+    if not frames:
+        return pd.DataFrame(columns=empty_columns)
+    return frames[0] if len(frames) == 1 else pd.concat(frames, ignore_index=True)

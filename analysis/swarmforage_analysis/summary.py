@@ -20,9 +20,10 @@ def metadata_section(data, design, welch):
         ("runs analysed", len(runs)), ("runs done", int((runs["status"] == "done").sum())),
         ("runs not done", design.n_failed), ("time to 100 %", design.measure),
         ("t-test", t_test_name(welch)), ("store schema_version", data.schema_version),
+        ("built by", "; ".join(f"{build}: {n} run(s)" for build, n in data.builds) or "no runs"),
     ]
     frame = pd.DataFrame(rows, columns=["key", "value"]).astype(str)
-    section = Section("Sweep")
+    section = Section("Sweep metadata")
     section.add(Table("sweep_metadata", "Sweep metadata.", frame))
     if data.n_stored_runs < info.total_runs:
         section.text(f"The store holds {data.n_stored_runs} of the sweep's {info.total_runs} planned runs "

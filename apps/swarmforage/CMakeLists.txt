@@ -1,5 +1,5 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(swarmforage ${app_sources})
-target_link_libraries(swarmforage PRIVATE sf_experiment sf_viewer CLI11::CLI11 fmt::fmt)
+target_link_libraries(swarmforage PRIVATE sf_cli CLI11::CLI11 fmt::fmt)
 set_target_properties(swarmforage PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(swarmforage PRIVATE SF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,15 +11,18 @@
 #include <iostream>
 #include <string>
 
-#include "experiment/config.h"
-#include "experiment/evolve_command.h"
-#include "experiment/export_command.h"
-#include "experiment/fidelity_bench.h"
-#include "experiment/file_io.h"
-#include "experiment/report_command.h"
-#include "experiment/run_command.h"
-#include "experiment/sweep_command.h"
-#include "viewer/frames_command.h"
+#include "cli/evolve_command.h"
+#include "cli/export_command.h"
+#include "cli/frames_command.h"
+#include "cli/mpi_sweep.h"
+#include "cli/report_command.h"
+#include "cli/run_command.h"
+#include "cli/sweep_command.h"
+#include "cluster/mpi_env.h"
+#include "config/config.h"
+#include "config/file_io.h"
+#include "fidelity/fidelity_bench.h"
+#include "store/build_info.h"
 
 namespace {
 
@@ -87,7 +90,7 @@ void add_config_source(CLI::App& command, sf::ConfigSource& source) {
 
 void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
   CLI::App* command = app.add_subcommand("run", "simulate one run and print its result");
-  static std::string events, replay;
+  static std::string events, replay, timeseries;
   add_config_source(*command, run.source);
   command->add_option("--seed", run.source.seed, "root seed (overrides run.seed)")
       ->check(integer_in(0, INT64_MAX));
@@ -111,9 +114,20 @@ void add_run_command(CLI::App& app, sf::RunOptions& run, int& status) {
       ->add_option("--replay-every-ticks", run.replay_every_ticks,
                    "replay sampling interval in ticks (default 8 = 0.5 s at 16 tps)")
       ->check(integer_in(1, 1'000'000));
-  command->callback([&, events_option, replay_option] {
+  CLI::Option* timeseries_option =
+      command
+          ->add_option("--timeseries", timeseries,
+                       "write the run's time series (collected, robots per state, pheromones, "
+                       "clusters) to a CSV file (- = standard output)")
+          ->check(path_given());
+  command
+      ->add_option("--timeseries-every", run.timeseries_every_s,
+                   "time series interval in simulated seconds (default 10)")
+      ->check(CLI::Range(1.0e-3, 1.0e7));
+  command->callback([&, events_option, replay_option, timeseries_option] {
     if (events_option->count()) run.events_csv = events;
     if (replay_option->count()) run.replay_html = replay;
+    if (timeseries_option->count()) run.timeseries_csv = timeseries;
     status = sf::run_command(run);
   });
 }
@@ -158,8 +172,16 @@ void add_sweep_command(CLI::App& app, sf::SweepOptions& sweep, int& status) {
       ->allow_extra_args(false);
   command->add_flag("--force-new-sweep", sweep.force_new_sweep,
                     "add this sweep to a store that holds a different one");
+  command->add_flag("--allow-other-build", sweep.allow_other_build,
+                    "resume a sweep whose runs another build of swarmforage wrote");
   command->add_flag("-q,--quiet", sweep.quiet, "no progress output");
-  command->callback([&] { status = sf::run_sweep_command(sweep); });
+  command->add_flag("-n,--dry-run", sweep.dry_run,
+                    "print the run matrix, the runs already stored and the work left; write "
+                    "nothing");
+  command->callback([&] {
+    status = sf::mpi_launched() && !sweep.dry_run ? sf::run_mpi_sweep_command(sweep)
+                                                  : sf::run_sweep_command(sweep);
+  });
 }
 
 // --- evolve (issue 8) ---
@@ -188,35 +210,63 @@ void add_evolve_command(CLI::App& app, sf::EvolveOptions& evolve, int& status) {
   command->add_flag("--force-new-evolution", evolve.force_new_evolution,
                     "add this evolution to a store that holds a different one");
   command->add_flag("-q,--quiet", evolve.quiet, "no per-generation progress");
-  command->callback([&] { status = sf::run_evolve_command(evolve); });
+  command->callback([&] {
+    status =
+        sf::mpi_launched() ? sf::run_mpi_evolve_command(evolve) : sf::run_evolve_command(evolve);
+  });
 }
 // --- end evolve ---
 
 void add_export_command(CLI::App& app, sf::ExportOptions& options, int& status) {
   CLI::App* command = app.add_subcommand("export", "write every table of a result store as CSV");
-  command->add_option("db", options.db, "result store")->required()->check(path_given());
+  command
+      ->add_option("db,--db", options.db,
+                   "result store (SQLite), positional or --db STORE as for sweep")
+      ->required()
+      ->check(path_given());
   command->add_option("--csv", options.csv_dir, "output directory")
       ->required()
       ->check(path_given("a directory name"));
   command->callback([&] { status = sf::run_export_command(options); });
 }
 
+/// A folder of the installed share/swarmforage/ beside the binary (bin/../share/swarmforage/),
+/// else the source tree's (a build that is run where it was built).
+std::string resource_dir(const std::string& name) {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "swarmforage" / name;
+    if (std::filesystem::is_directory(installed, error)) return installed.string();
+  }
+  return std::string(SF_SOURCE_DIR) + "/" + name;
+}
+
 std::string analysis_dir() {
   if (const char* dir = std::getenv("SWARMFORAGE_ANALYSIS")) return dir;
-  return std::string(SF_SOURCE_DIR) + "/analysis";
+  return resource_dir("analysis");
 }
 
 void add_report_command(CLI::App& app, sf::ReportOptions& options, int& status) {
   CLI::App* command =
       app.add_subcommand("report", "figures and tables of the paper from a result store (Python)");
-  command->add_option("db", options.db, "result store")->required()->check(path_given());
+  command
+      ->add_option("db,--db", options.db,
+                   "result store (SQLite), positional or --db STORE as for sweep")
+      ->required()
+      ->check(path_given());
   command->add_option("--out", options.out_dir, "output directory")
       ->required()
       ->check(path_given("a directory name"));
-  command->add_option("--sweep", options.sweep, "sweep name or id (default: the only one)")
+  command
+      ->add_option("--sweep", options.sweeps,
+                   "sweep name or id (default: the only one); repeat it for one report of "
+                   "several sweeps")
       ->check(path_given("a sweep name or id"));
   command->add_option("--t-test", options.t_test, "welch (default) or student")
       ->check(member_of({"welch", "student"}));
+  command->add_option("--style", options.style, "matplotlib style file for the figures")
+      ->check(path_given("a style file"));
   command->callback([&] {
     options.analysis_dir = analysis_dir();
     status = sf::run_report_command(options);
@@ -227,12 +277,14 @@ void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int&
   CLI::App* command = app.add_subcommand(
       "bench-fidelity",
       "compare CPFA with measured ARGoS runs (pickup deciles, state shares, last pickup)");
-  options.data_dir = std::string(SF_SOURCE_DIR) + "/data/argos";
-  command->add_option("--data", options.data_dir,
-                      "reference suite: a folder with manifest.toml (default: data/argos)")
+  options.data_dir = resource_dir("data/argos");
+  command
+      ->add_option("--data", options.data_dir,
+                   "reference suite: a folder with manifest.toml (default: data/argos)")
       ->check(path_given());
-  command->add_option("--reference", options.reference_csv,
-                      "compare only the last-pickup times of this CSV, default setup")
+  command
+      ->add_option("--reference", options.reference_csv,
+                   "compare only the last-pickup times of this CSV, default setup")
       ->check(path_given());
   command->add_option("--runs", options.runs, "seeds per configuration (default 100)")
       ->check(integer_in(2, 100000));
@@ -267,7 +319,9 @@ bool reject_unknown_command(CLI::App& app, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   CLI::App app{"swarmforage: fast, deterministic central-place foraging swarm simulator"};
-  app.set_version_flag("--version", "swarmforage 0.1.0");
+  const sf::BuildInfo& build = sf::build_info();
+  app.set_version_flag("--version",
+                       fmt::format("{}\nflags: {}", sf::describe_build(build), build.flags));
   app.require_subcommand(1);
   int status = 0;
   sf::RunOptions run;

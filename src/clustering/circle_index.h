@@ -2,7 +2,7 @@
 // Candidate index over circles of varying radius: each circle is listed in every grid cell
 // its bounding box touches (CSR layout), so a point or box query reads only nearby circles.
 // Circles appended or grown after the last rebuild go to a short overflow list that every
-// query also reports; callers rebuild when overflow_size() gets large. Queries yield
+// query also reports; callers rebuild when changes_since_rebuild() gets large. Queries yield
 // candidates only (possibly repeated); the caller tests the exact geometry.
 #include <cstdint>
 #include <span>
@@ -44,7 +44,6 @@ class CircleIndex {
     visit_overflow(fn);
   }
 
-  std::size_t overflow_size() const { return overflow_.size(); }
   /// Circles moved to the overflow list by note_changed() since the last rebuild.
   std::size_t changes_since_rebuild() const { return changes_; }
 

@@ -1,72 +1,32 @@
 #pragma once
-// The controller interface. Each tick a robot's controller sees a Perception (its own pose,
+// The controller contract. Each tick a robot's controller sees a Perception (its own pose,
 // whether it is in the nest, its mover's target, and what its sensors report) and returns a
 // Command; it never reaches into the world. Nest-side state (pheromone list, cluster map,
 // visit grid) lives in the algorithm's Nest component, which a controller can talk to only
 // while the robot is inside the nest (the pointer is null elsewhere).
 //
-// A controller type C used by sim/world_runner.h provides:
-//   using Nest = ...;                                   // nest component type
-//   C(const SimConfig&, std::int64_t robots);           // per-robot streams from run.seed
-//   void step(std::uint32_t robot, const Perception&, Nest* nest_or_null, Command&);
-//   std::uint8_t state_index(std::uint32_t robot) const;
-//   static std::span<const std::string_view> state_names();
-//   void fill_snapshot(Snapshot&) const;                // optional layers (cold path)
-// and Nest provides:
-//   Nest(const SimConfig&);
-//   void pre_step(const TickClock&);   // before the robots act (e.g. pheromone decay)
-//   void post_step(const TickClock&);  // after the robots acted (e.g. cluster map update)
-//   void fill_snapshot(Snapshot&) const;
-//   void append_extras(std::vector<std::pair<std::string, double>>&) const;
+// A controller is built from a ControllerContext (what it may know of the run, computed once)
+// and the parameter sections it reads (its `Params`, a tuple of section types), never from
+// the whole configuration. The concept `Controller` below is the contract; every algorithm
+// checks it with a static_assert, and the registry (sim/registry.h) accepts nothing else. See
+// docs/adding-an-algorithm.md.
+#include <concepts>
 #include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
+#include "core/layers.h"
+#include "core/tick_clock.h"
 #include "core/vec2.h"
-#include "spatial/uniform_grid.h"
+#include "world/resource_sensor.h"
 
 namespace sf {
-
-/// Simulated time of the current tick.
-struct TickClock {
-  std::int64_t tick = 0;
-  double time_s = 0.0;
-  std::int64_t ticks_per_second = 16;
-  bool half_second = true;  ///< tick mod (tps/2) == 0, computed once per tick
-
-  /// The clock at `tick` (time = tick / tps).
-  static TickClock at(std::int64_t tick, std::int64_t ticks_per_second) {
-    return {tick, static_cast<double>(tick) / static_cast<double>(ticks_per_second),
-            ticks_per_second, tick % (ticks_per_second / 2) == 0};
-  }
-  /// CPFA's half-second gate. Read by every robot every tick, hence precomputed: an integer
-  /// division per robot-tick was a few percent of a run.
-  bool decision_tick() const { return half_second; }
-};
-
-/// Ground-truth resource sensing, as CPFA-ARGoS scans its global food list.
-class ResourceSensor {
- public:
-  ResourceSensor(const UniformGrid& grid) : grid_(grid) {}
-  /// Lowest resource index within radius of p that is still on the floor, or -1.
-  std::int32_t first_within(Vec2 p, double radius_m) const {
-    std::int32_t best = -1;
-    grid_.for_each_within(p, radius_m, [&](std::uint32_t index) {
-      if (best < 0 || static_cast<std::int32_t>(index) < best)
-        best = static_cast<std::int32_t>(index);
-    });
-    return best;
-  }
-  /// Resources on the floor within radius of p, not counting `excluded`.
-  std::int64_t count_within(Vec2 p, double radius_m, std::int32_t excluded = -1) const {
-    std::int64_t count = 0;
-    grid_.for_each_within(p, radius_m, [&](std::uint32_t index) {
-      if (static_cast<std::int32_t>(index) != excluded) ++count;
-    });
-    return count;
-  }
-
- private:
-  const UniformGrid& grid_;
-};
 
 struct Perception {
   TickClock clock;
@@ -90,6 +50,76 @@ struct Command {
     target = t;
     heading_to_nest = to_nest;
   }
+};
+
+/// What a controller and its nest may know of the run besides their own parameters. Made once
+/// per run from the configuration (sim/sim_config.h, controller_context).
+struct ControllerContext {
+  double arena_size_m = 14.0;          ///< side of the square arena centred at the origin
+  double forage_half_m = 6.915;        ///< targets lie in [-h, h]^2 (arena/2 - body margin)
+  double target_tolerance_m = 0.05;    ///< a target counts as reached within this distance
+  double angle_tolerance_rad = 0.1;    ///< heading error below which the mover drives
+  double forward_speed_mps = 0.16;     ///< drive speed
+  std::int64_t ticks_per_second = 16;  ///< control rate
+  std::uint64_t seed = 1;              ///< the run's root seed: every stream derives from it
+  std::int64_t robots = 16;            ///< swarm size (robot ids 0 .. robots-1)
+};
+
+/// Telemetry as (name, value) pairs in insertion order (RunResult::extras).
+using Extras = std::vector<std::pair<std::string, double>>;
+
+/// The size of a run, for an algorithm's estimate of what it costs (config/config_limits.h).
+struct RunBudget {
+  ControllerContext context;
+  double max_time_s = 0.0;
+  double robot_ticks = 0.0;      ///< robots x ticks of the whole run
+  double max_robot_ticks = 0.0;  ///< what one run may take
+};
+
+/// What a run of an algorithm costs beyond the robots and resources.
+struct RunCost {
+  double memory_bytes = 0.0;
+  std::string memory_keys;  ///< the keys that drive memory_bytes, quoted as the limit's message
+                            ///< names them ("swarm.robots' x 'arpc.lambda"); empty = none
+  double work = 0.0;        ///< robot-tick equivalents on top of the run's robot-ticks
+};
+
+/// The nest component: nest-side state, stepped before and after the robots act.
+template <class N>
+concept NestComponent = requires(N n, const N cn, const TickClock& clock, Extras& extras) {
+  n.pre_step(clock);   // before the robots act (e.g. pheromone decay)
+  n.post_step(clock);  // after the robots acted (e.g. cluster-map update)
+  cn.append_extras(extras);
+};
+
+namespace detail {
+template <class C, class Sections>
+struct BuildsFrom : std::false_type {};
+template <class C, class... Ps>
+struct BuildsFrom<C, std::tuple<Ps...>>
+    : std::bool_constant<std::is_constructible_v<C, const ControllerContext&, const Ps&...>> {};
+}  // namespace detail
+
+/// A controller type: the memory of every robot of a run (one vector per field of state), and
+/// its nest. Optional members, used when present:
+///   void fill_layers(Layers&) const;        (and on the Nest) the layers' contents (cold path)
+///   void append_extras(Extras&) const;      per-robot telemetry summed over the swarm
+///   bool idle(std::uint32_t, const TickClock&) const;  step would do nothing this tick
+///   void deliver_field_reports(Nest&);      messages robots send from outside the nest
+///   static RunCost cost(const RunBudget&, const Ps&...);        beyond robots and resources
+///   static std::optional<std::string> problem(const RunBudget&, const Ps&...);  bad config
+template <class C>
+concept Controller = requires(C c, const C cc, const ControllerContext& context,
+                              std::uint32_t robot, const Perception& in, typename C::Nest* nest,
+                              Command& out) {
+  typename C::Params;  // std::tuple of the parameter sections it reads, by type
+  requires detail::BuildsFrom<C, typename C::Params>::value;
+  requires NestComponent<typename C::Nest>;
+  { cc.make_nest(context) } -> std::same_as<typename C::Nest>;
+  c.step(robot, in, nest, out);
+  { cc.state_index(robot) } -> std::same_as<std::uint8_t>;
+  { C::state_names() } -> std::convertible_to<std::span<const std::string_view>>;
+  { C::layers() } -> std::convertible_to<std::span<const LayerSpec>>;
 };
 
 }  // namespace sf

@@ -1,6 +1,6 @@
-add_library(sf_core INTERFACE)
-target_include_directories(sf_core INTERFACE ${PROJECT_SOURCE_DIR}/src)
-target_compile_features(sf_core INTERFACE cxx_std_20)
+add_library(sf_core STATIC byte_io.cpp)
+target_include_directories(sf_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(sf_core PUBLIC cxx_std_20)
 
 # sf_folder_library(NAME deps...): a static library of every .cpp in the calling folder.
 function(sf_folder_library name)

@@ -43,7 +43,7 @@ void ContactSolver::apply_impulse(std::span<SolverBody> bodies, Arbiter& arbiter
   bodies[arbiter.b].velocity += impulse / p_.mass_kg;
 }
 
-void ContactSolver::solve_contact(std::span<SolverBody> bodies, Arbiter& arbiter) const {
+bool ContactSolver::solve_contact(std::span<SolverBody> bodies, Arbiter& arbiter) const {
   const SolverBody& a = bodies[arbiter.a];
   const SolverBody& b = bodies[arbiter.b];
   const Vec2 n = arbiter.normal, t = perpendicular(n);
@@ -57,15 +57,19 @@ void ContactSolver::solve_contact(std::span<SolverBody> bodies, Arbiter& arbiter
   const double tangent_limit = p_.friction * arbiter.normal_impulse;
   arbiter.tangent_impulse =
       std::clamp(old_tangent - tangent_speed * pair_mass, -tangent_limit, tangent_limit);
-  apply_impulse(bodies, arbiter, arbiter.normal_impulse - old_normal,
-                arbiter.tangent_impulse - old_tangent);
+  const double normal_delta = arbiter.normal_impulse - old_normal;
+  const double tangent_delta = arbiter.tangent_impulse - old_tangent;
+  apply_impulse(bodies, arbiter, normal_delta, tangent_delta);
+  return normal_delta != 0.0 || tangent_delta != 0.0;
 }
 
-void ContactSolver::solve_drive(SolverBody& body) const {
+bool ContactSolver::solve_drive(SolverBody& body) const {
   const Vec2 old = body.drive_impulse;
   body.drive_impulse = clamp_length(old + (body.drive_velocity - body.velocity) * p_.mass_kg,
                                     p_.max_drive_impulse_ns);
-  body.velocity += (body.drive_impulse - old) / p_.mass_kg;
+  const Vec2 delta = body.drive_impulse - old;
+  body.velocity += delta / p_.mass_kg;
+  return delta.x != 0.0 || delta.y != 0.0;
 }
 
 void ContactSolver::solve(std::span<SolverBody> bodies, std::span<const Pair> pairs) {
@@ -94,10 +98,15 @@ void ContactSolver::solve(std::span<SolverBody> bodies, std::span<const Pair> pa
       if (arbiter.touching)
         apply_impulse(bodies, arbiter, arbiter.normal_impulse, arbiter.tangent_impulse);
     for (auto& body : bodies) body.velocity += body.drive_impulse / p_.mass_kg;
+    // Sequential impulses, a fixed number of sweeps as chipmunk's; a sweep that changes no
+    // impulse leaves the state as it found it, so the sweeps after it would too: stop there
+    // (the result is the same to the bit).
     for (int it = 0; it < p_.iterations; ++it) {
+      bool changed = false;
       for (auto& arbiter : arbiters_)
-        if (arbiter.touching) solve_contact(bodies, arbiter);
-      for (auto& body : bodies) solve_drive(body);
+        if (arbiter.touching) changed |= solve_contact(bodies, arbiter);
+      for (auto& body : bodies) changed |= solve_drive(body);
+      if (!changed) break;
     }
   }
   touching_.clear();

@@ -54,6 +54,9 @@ class ContactSolver {
   /// by robot pair, as chipmunk's arbiters, for its warm start.
   void solve(std::span<SolverBody> bodies, std::span<const Pair> pairs);
 
+  /// A tick in which no body needed the solver: no contact persists into the next one.
+  void skip_tick() { touching_.clear(); }
+
   /// Pairs in contact at the end of the last solve (robot ids), for tests.
   std::size_t touching() const { return touching_.size(); }
 
@@ -73,8 +76,9 @@ class ContactSolver {
   void detect(std::span<const SolverBody> bodies);
   void apply_impulse(std::span<SolverBody> bodies, Arbiter& arbiter, double normal_delta,
                      double tangent_delta) const;
-  void solve_contact(std::span<SolverBody> bodies, Arbiter& arbiter) const;
-  void solve_drive(SolverBody& body) const;
+  /// One sweep's impulse on a contact or a drive joint; true if it changed the impulse.
+  bool solve_contact(std::span<SolverBody> bodies, Arbiter& arbiter) const;
+  bool solve_drive(SolverBody& body) const;
 
   ContactSolverParams p_;
   std::vector<Arbiter> arbiters_;

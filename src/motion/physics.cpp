@@ -1,5 +1,7 @@
 #include "motion/physics.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -7,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/angle.h"
+#include "world/world_params.h"
 
 namespace sf {
 
@@ -175,6 +178,26 @@ TickMotionTable make_tick_motion_table(const MoverConstants& mover, double dt_s,
               : dynamics2d_tick(mover.speeds[previous], now, dt_s, wheel_base_m, p);
     }
   return table;
+}
+
+std::optional<std::string> drive_model_problem(const MotionParams& params,
+                                               std::int64_t ticks_per_second) {
+  if (params.drive_model != DriveModel::kDynamics2d) return std::nullopt;
+  const auto tps = static_cast<double>(ticks_per_second);
+  try {
+    // The very table a run builds, so the check and the run cannot disagree.
+    make_tick_motion_table(make_mover_constants(params, tps, 0.0), 1.0 / tps, kWheelBase_m);
+  } catch (const std::invalid_argument&) {
+    const double speed_mps = std::max(params.forward_speed_mps, params.rotation_speed_mps);
+    return fmt::format(
+        "keys 'motion.drive_max_force_n' / 'run.ticks_per_second': with motion.drive_model = "
+        "dynamics2d a drive of {} N on {} kg cannot reach {} m/s within one tick of {} s; "
+        "expected at most {} ticks per second (even), a larger force, or motion.drive_model = "
+        "ideal",
+        params.drive_max_force_n, params.robot_mass_kg, speed_mps, 1.0 / tps,
+        2.0 * std::floor(params.drive_max_force_n / (2.0 * params.robot_mass_kg * speed_mps)));
+  }
+  return std::nullopt;
 }
 
 void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_rad,

@@ -3,7 +3,9 @@
 // primitives, robot-robot and robot-arena contact resolution, and the 24-ray IR proximity ring.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 
 #include "core/vec2.h"
 #include "motion/mover.h"
@@ -41,6 +43,12 @@ inline std::size_t tick_motion_index(Primitive previous, Primitive current) {
 /// steps. Throws std::invalid_argument if a drive cannot reach its speed within one tick.
 TickMotionTable make_tick_motion_table(const MoverConstants& mover, double dt_s,
                                        double wheel_base_m);
+
+/// Why make_tick_motion_table would refuse these settings (the dynamics2d table assumes a drive
+/// reaches its speed within one tick: drive_max_force_n x dt >= robot_mass_kg x speed), as a
+/// one-line message naming the keys, or nothing.
+std::optional<std::string> drive_model_problem(const MotionParams& params,
+                                               std::int64_t ticks_per_second);
 
 /// Integrates one tick of every robot's mover output (MoverState::wheels), given the wheel
 /// speeds the body had last tick (`applied`, updated to this tick's). `heading_dirs` caches

@@ -23,6 +23,29 @@ struct ResourceEvent {
 };
 
 inline constexpr int kMilestoneCount = 10;
+
+/// One sample of a run's time series (sim/timeseries.h).
+struct TimeSeriesSample {
+  double time_s = 0.0;
+  std::int64_t picked_up = 0;         ///< resources picked up by time_s
+  std::int64_t collected = 0;         ///< delivered to the nest by time_s
+  std::int32_t carrying = 0;          ///< robots holding a resource
+  std::int32_t pheromones = 0;        ///< pheromone waypoints at the nest (CPFA, GPFA, ARPC)
+  std::int32_t clusters = 0;          ///< ARPC repulsive clusters in the nest's map
+  std::int32_t repulsive_points = 0;  ///< ARPC points recorded by robots, not yet reported
+  std::int32_t cells_visited = 0;     ///< GPFA grid cells visited at least once
+  std::vector<std::int32_t> robots_in_state;  ///< index = controller state (state_names)
+  bool operator==(const TimeSeriesSample&) const = default;
+};
+
+/// A run's time series: a sample every `every_s` simulated seconds from t = 0, and one at
+/// the end of the run. Empty unless the run was sampled.
+struct TimeSeries {
+  double every_s = 0.0;
+  std::vector<std::string> state_names;  ///< the controller's states, '-' written '_'
+  std::vector<TimeSeriesSample> samples;
+  bool operator==(const TimeSeries&) const = default;
+};
 using Milestones = std::array<std::optional<double>, kMilestoneCount>;
 
 struct RunResult {
@@ -40,6 +63,7 @@ struct RunResult {
   double wall_s = 0.0;                 ///< measured by the caller; the only non-deterministic field
   /// Algorithm telemetry (e.g. ARPC cluster counts), in insertion order, for --json and the store.
   std::vector<std::pair<std::string, double>> extras;
+  TimeSeries timeseries;  ///< filled by sim/timeseries.h when asked for; empty otherwise
 
   std::vector<double> pickup_times_s() const;
   std::vector<double> delivery_times_s() const;

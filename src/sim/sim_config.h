@@ -1,29 +1,50 @@
 #pragma once
 // The fully resolved configuration of one run: every section's params struct with
 // in-class defaults (= the paper's Experiment II setup with CPFA). A run is a pure
-// function of this and its seed (run.seed). Parsing lives in experiment/config.
+// function of this and its seed (run.seed). Parsing lives in config/.
+//
+// The sections: swarm, arena, resources, run, motion, then each algorithm's own section in
+// registry order (sim/registry.h), held as a tuple: config.params<CpfaParams>().
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <tuple>
+#include <type_traits>
 
-#include "controllers/arpc/arpc_params.h"
-#include "controllers/cpfa/cpfa_params.h"
-#include "controllers/ddsa/ddsa_params.h"
-#include "controllers/gpfa/gpfa_params.h"
+#include "controllers/controller.h"
 #include "core/fields.h"
 #include "motion/motion_params.h"
+#include "sim/registry.h"
+#include "world/start_placement.h"
 #include "world/world_params.h"
 
 namespace sf {
 
-enum class Algorithm { kCpfa, kGpfa, kArpc, kDdsa };
-inline constexpr std::array<std::string_view, 4> kAlgorithmNames = {"cpfa", "gpfa", "arpc", "ddsa"};
+/// The row of the algorithm called `name` (the value of swarm.algorithm); a compile error in
+/// constant expressions if there is none.
+consteval int algorithm_index(std::string_view name) {
+  const int index = Registry::index_of(name);
+  if (index < 0) throw "no such algorithm in sim/registry.h";
+  return index;
+}
 
-enum class Placement { kPaperGrid, kNest, kRandom };
-inline constexpr std::array<std::string_view, 3> kPlacementNames = {"paper-grid", "nest", "random"};
+/// "controller: cpfa, gpfa, arpc or ddsa" (the registry's names).
+inline const std::string& algorithm_choice_doc() {
+  static const std::string doc = [] {
+    std::string text = "controller: ";
+    for (std::size_t i = 0; i < Registry::size; ++i)
+      text += std::string(i == 0                    ? ""
+                          : i + 1 == Registry::size ? " or "
+                                                    : ", ") +
+              std::string(Registry::names[i]);
+    return text;
+  }();
+  return doc;
+}
 
 struct SwarmParams {
-  Algorithm algorithm = Algorithm::kCpfa;
+  int algorithm = 0;  ///< row of sim/registry.h (0 = cpfa)
   std::int64_t robots = 16;
   Placement placement = Placement::kPaperGrid;
   double spacing_m = 0.2;  ///< distance between neighbouring robots at start
@@ -33,7 +54,7 @@ struct SwarmParams {
   double jitter_m = 0.0;
 
   void visit_fields(FieldVisitor& v) {
-    visit_enum(v, "algorithm", algorithm, kAlgorithmNames, "controller: cpfa, gpfa, arpc or ddsa");
+    v.choice("algorithm", algorithm, Registry::names, algorithm_choice_doc());
     v.integer("robots", robots, {1, 100'000}, "number of robots");
     visit_enum(
         v, "placement", placement, kPlacementNames,
@@ -77,10 +98,17 @@ struct SimConfig {
   ResourceParams resources;
   RunParams run;
   MotionParams motion;
-  CpfaParams cpfa;
-  GpfaParams gpfa;
-  ArpcParams arpc;
-  DdsaParams ddsa;
+  Registry::Params algorithms;  ///< each algorithm's own section, in registry order
+
+  /// The section of an algorithm's parameters, e.g. params<ArpcParams>().
+  template <class P>
+  P& params() {
+    return std::get<P>(algorithms);
+  }
+  template <class P>
+  const P& params() const {
+    return std::get<P>(algorithms);
+  }
 
   /// Calls fn(section_name, params) for each section in a fixed order (the key order of
   /// printed configurations and store columns).
@@ -91,11 +119,33 @@ struct SimConfig {
     fn("resources", resources);
     fn("run", run);
     fn("motion", motion);
-    fn("cpfa", cpfa);
-    fn("gpfa", gpfa);
-    fn("arpc", arpc);
-    fn("ddsa", ddsa);
+    Registry::for_each([&](auto row) {
+      using Row = typename decltype(row)::type;
+      fn(Row::section, params<typename Row::Params>());
+    });
   }
 };
+
+/// What the controllers and nests of a run of `config` may know of it (made once per run).
+inline ControllerContext controller_context(const SimConfig& config) {
+  ControllerContext c;
+  c.arena_size_m = config.arena.size_m;
+  c.forage_half_m = config.arena.forage_half_m();
+  c.target_tolerance_m = config.motion.target_distance_tolerance_m;
+  c.angle_tolerance_rad = config.motion.target_angle_tolerance_rad;
+  c.forward_speed_mps = config.motion.forward_speed_mps;
+  c.ticks_per_second = config.run.ticks_per_second;
+  c.seed = static_cast<std::uint64_t>(config.run.seed);
+  c.robots = config.swarm.robots;
+  return c;
+}
+
+/// A controller built from `context` and the sections it reads (C::Params) of `config`.
+template <Controller C>
+C make_controller(const ControllerContext& context, const SimConfig& config) {
+  return [&]<class... Ps>(std::type_identity<std::tuple<Ps...>>) {
+    return C(context, config.params<Ps>()...);
+  }(std::type_identity<typename C::Params>{});
+}
 
 }  // namespace sf

@@ -1,35 +1,33 @@
 #include "sim/simulation.h"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
-#include "sim/algorithms.h"
+#include "sim/registry.h"
+#include "sim/world_runner.h"
 
 namespace sf {
 
 namespace {
 
-struct AlgorithmEntry {
-  Algorithm algorithm;
-  RunFunction run;
-};
+using RunFunction = RunResult (*)(const SimConfig&, const RunHooks*);
 
-constexpr AlgorithmEntry kRegistry[] = {
-    {Algorithm::kCpfa, run_cpfa},
-    {Algorithm::kGpfa, run_gpfa},
-    {Algorithm::kDdsa, run_ddsa},
-    {Algorithm::kArpc, run_arpc},
-};
+/// One WorldRunner instantiation per row of the registry, indexed by swarm.algorithm.
+template <class... Rows>
+constexpr std::array<RunFunction, sizeof...(Rows)> run_functions(AlgorithmTable<Rows...>) {
+  return {&run_algorithm<typename Rows::Ctrl>...};
+}
+constexpr auto kRunFunctions = run_functions(Registry{});
 
 }  // namespace
 
 RunResult simulate(const SimConfig& config, const RunHooks* hooks) {
-  for (const auto& entry : kRegistry)
-    if (entry.algorithm == config.swarm.algorithm) return entry.run(config, hooks);
-  throw std::invalid_argument(
-      "swarm.algorithm '" +
-      std::string(kAlgorithmNames[static_cast<size_t>(config.swarm.algorithm)]) +
-      "' is not built into this swarmforage");
+  const auto index = static_cast<std::size_t>(config.swarm.algorithm);
+  if (config.swarm.algorithm < 0 || index >= kRunFunctions.size())
+    throw std::invalid_argument("swarm.algorithm " + std::to_string(config.swarm.algorithm) +
+                                " is not built into this swarmforage");
+  return kRunFunctions[index](config, hooks);
 }
 
 }  // namespace sf

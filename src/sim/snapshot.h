@@ -1,10 +1,12 @@
 #pragma once
-// A sampled, read-only picture of the simulation for the viewer and recorders. Filled on
-// request every k ticks (cold path: allocation is fine here, never in the tick itself).
+// A sampled, read-only picture of the simulation for the viewer and recorders: robots and
+// the algorithm's layers (core/layers.h). Filled on request every k ticks (cold path:
+// allocation is fine here, never in the tick itself).
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
+#include "core/layers.h"
 #include "core/vec2.h"
 
 namespace sf {
@@ -18,42 +20,11 @@ struct RobotSnapshot {
   Vec2 target;
 };
 
-struct PheromoneSnapshot {
-  Vec2 position;
-  double weight = 0.0;  ///< 0..1
-};
-
-struct ClusterSnapshot {
-  std::int64_t id = 0;
-  Vec2 center;
-  double radius_m = 0.0;
-  std::int64_t visits = 0;
-  std::vector<Vec2> members;  ///< points that formed the cluster (green in the paper's Fig. 2)
-};
-
-struct VisitGridSnapshot {
-  int cols = 0;
-  int rows = 0;
-  double cell_size_m = 0.0;
-  Vec2 origin;                       ///< lower-left corner of cell (0,0)
-  std::vector<std::int32_t> visits;  ///< row-major, rows * cols
-};
-
-struct RecordedPoint {
-  std::int32_t robot;
-  Vec2 position;
-};
-
 struct Snapshot {
   std::int64_t tick = 0;
   double time_s = 0.0;
   std::vector<RobotSnapshot> robots;
-  std::vector<PheromoneSnapshot> pheromones;  ///< CPFA waypoints at the nest
-  std::vector<RecordedPoint>
-      repulsive_points;                   ///< ARPC points recorded but not yet reported (yellow)
-  std::vector<ClusterSnapshot> clusters;  ///< ARPC cluster map (magenta)
-  std::vector<Vec2> singletons;           ///< ARPC memoised unclustered points
-  VisitGridSnapshot visit_grid;           ///< GPFA visit counts (cols == 0 when absent)
+  Layers layers;  ///< the algorithm's layers, index = SceneInfo::layers
 };
 
 /// Static description of a run for the viewer (written once at the start).
@@ -64,6 +35,7 @@ struct SceneInfo {
   double ticks_per_second = 0.0;
   std::string_view algorithm;
   std::vector<std::string_view> state_names;  ///< index = RobotSnapshot::state
+  std::vector<LayerSpec> layers;              ///< what Snapshot::layers hold
   std::vector<Vec2> resources;                ///< initial layout; index = resource id
 };
 

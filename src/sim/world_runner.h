@@ -1,7 +1,7 @@
 #pragma once
 // The simulation loop for one controller type: params + state + controller + nest, and a
-// tick made of named phases. Header template, instantiated once per algorithm
-// (sim/run_<algo>.cpp) and registered in sim/simulation.cpp.
+// tick made of named phases. Header template, instantiated once per row of the registry
+// (sim/registry.h) in sim/simulation.cpp.
 //
 // Tick phases (docs/architecture.md):
 //   1. advance the clock
@@ -28,20 +28,18 @@
 
 namespace sf {
 
-template <class Controller>
+template <Controller C>
 class WorldRunner {
  public:
-  using Nest = typename Controller::Nest;
+  using Nest = typename C::Nest;
 
   explicit WorldRunner(const SimConfig& config)
       : config_(config),
         world_(config),
-        mover_constants_(make_mover_constants(config.motion,
-                                              static_cast<double>(config.run.ticks_per_second),
-                                              config.arena.forage_half_m())),
-        controller_(config, config.swarm.robots),
-        nest_(config),
-        state_ticks_(Controller::state_names().size(), initial_states()) {}
+        context_(controller_context(config)),
+        controller_(make_controller<C>(context_, config)),
+        nest_(controller_.make_nest(context_)),
+        state_ticks_(C::state_names().size(), initial_states()) {}
 
   RunResult run(const RunHooks* hooks) {
     const bool sampling = hooks && hooks->on_sample && hooks->sample_every_ticks > 0;
@@ -58,10 +56,10 @@ class WorldRunner {
       hooks->on_sample(snapshot());
     RunResult result = world_.result();
     nest_.append_extras(result.extras);
-    if constexpr (requires(const Controller& c) { c.append_extras(result.extras); })
+    if constexpr (requires(const C& c) { c.append_extras(result.extras); })
       controller_.append_extras(result.extras);
     world_.append_motion_extras(result.extras);
-    state_ticks_.append_extras(Controller::state_names(), world_.clock.tick, result.extras);
+    state_ticks_.append_extras(C::state_names(), world_.clock.tick, result.extras);
     return result;
   }
 
@@ -73,9 +71,9 @@ class WorldRunner {
     world_.move_robots();
     nest_.pre_step(world_.clock);
     decide_all();
-    world_.step_movers(mover_constants_);
+    world_.step_movers();
     // Optional: messages robots send from the field (ARPC authors'-code variant).
-    if constexpr (requires(Controller & c, Nest & n) { c.deliver_field_reports(n); })
+    if constexpr (requires(C & c, Nest & n) { c.deliver_field_reports(n); })
       controller_.deliver_field_reports(nest_);
     nest_.post_step(world_.clock);
   }
@@ -85,7 +83,7 @@ class WorldRunner {
   /// choosing them without a branch per robot.
   void decide_all() {
     const std::uint32_t n = world_.robot_count();
-    if constexpr (requires(const Controller& c) { c.idle(0u, world_.clock); }) {
+    if constexpr (requires(const C& c) { c.idle(0u, world_.clock); }) {
       std::uint32_t active = 0;
       for (std::uint32_t i = 0; i < n; ++i) {
         active_robots_[active] = i;
@@ -107,7 +105,7 @@ class WorldRunner {
     in.resources = &world_.resource_sensor;
     Command command;
     controller_.step(i, in, in.in_nest ? &nest_ : nullptr, command);
-    world_.apply(i, command, mover_constants_);
+    world_.apply(i, command);
     state_ticks_.note(i, controller_.state_index(i), world_.clock.tick);
   }
 
@@ -119,8 +117,10 @@ class WorldRunner {
 
   SceneInfo scene_info() const {
     SceneInfo scene = world_.scene_info();
-    const auto names = Controller::state_names();
+    const auto names = C::state_names();
     scene.state_names.assign(names.begin(), names.end());
+    const auto layers = C::layers();
+    scene.layers.assign(layers.begin(), layers.end());
     return scene;
   }
 
@@ -128,23 +128,25 @@ class WorldRunner {
     Snapshot s = world_.snapshot();
     for (std::uint32_t i = 0; i < world_.robot_count(); ++i)
       s.robots[i].state = controller_.state_index(i);
-    controller_.fill_snapshot(s);
-    nest_.fill_snapshot(s);
+    s.layers.resize(C::layers().size());
+    if constexpr (requires(const C& c) { c.fill_layers(s.layers); })
+      controller_.fill_layers(s.layers);
+    if constexpr (requires(const Nest& n) { n.fill_layers(s.layers); }) nest_.fill_layers(s.layers);
     return s;
   }
 
   const SimConfig& config_;
   WorldState world_;
-  MoverConstants mover_constants_;
-  Controller controller_;
+  ControllerContext context_;  ///< made once: what the controller and nest know of the run
+  C controller_;
   Nest nest_;
   StateTicks state_ticks_;  ///< telemetry: robot-ticks per controller state
   std::vector<std::uint32_t> active_robots_ = std::vector<std::uint32_t>(world_.robot_count());
 };
 
-template <class Controller>
+template <Controller C>
 RunResult run_algorithm(const SimConfig& config, const RunHooks* hooks) {
-  WorldRunner<Controller> runner(config);
+  WorldRunner<C> runner(config);
   return runner.run(hooks);
 }
 

@@ -72,6 +72,8 @@ constexpr double kTouchingGap_m = 0.002;
 
 WorldState::WorldState(const SimConfig& config)
     : config_(config),
+      mover_(make_mover_constants(config.motion, static_cast<double>(config.run.ticks_per_second),
+                                  config.arena.forage_half_m())),
       nest_radius_sq_(kNestRadius_m * kNestRadius_m),
       dt_s_(config.run.dt_s()),
       contact_solver_(contact_solver_params(config)),
@@ -80,14 +82,7 @@ WorldState::WorldState(const SimConfig& config)
                       static_cast<double>(static_cast<float>(config.motion.proximity_range_m)),
                       static_cast<double>(static_cast<float>(config.motion.gripper_radius_m)),
                       config.motion.sensor_inside_body),
-      mover_speeds_(make_mover_constants(config.motion,
-                                         static_cast<double>(config.run.ticks_per_second),
-                                         config.arena.forage_half_m())
-                        .speeds),
-      tick_motions_(make_tick_motion_table(
-          make_mover_constants(config.motion, static_cast<double>(config.run.ticks_per_second),
-                               config.arena.forage_half_m()),
-          config.run.dt_s(), kWheelBase_m)),
+      tick_motions_(make_tick_motion_table(mover_, config.run.dt_s(), kWheelBase_m)),
       motion_rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kMotion) {
   clock.ticks_per_second = config.run.ticks_per_second;
   const auto seed = static_cast<std::uint64_t>(config.run.seed);
@@ -113,6 +108,7 @@ WorldState::WorldState(const SimConfig& config)
   carried.assign(n, -1);
   applied_wheels_.assign(n, Primitive::kStop);
   solver_index_.assign(n, -1);
+  touching_.assign(n, 0);
   // A pair may touch within a tick if it is closer than contact plus what both can drive.
   const double close_m =
       2.0 * kRobotRadius_m + 2.0 * config.motion.forward_speed_mps * config.run.dt_s() + 0.001;
@@ -175,9 +171,23 @@ void WorldState::move_robots() {
   else
     keep_inside_arena(positions, kRobotRadius_m, config_.arena.half_m());
   const double touching_m = 2.0 * kRobotRadius_m + kTouchingGap_m;
-  touching_pair_ticks_ +=
+  const std::uint32_t touching_pairs =
       in_reach_.build(neighbours_, positions, proximity_ring_.reach_sq_m2(),
-                      touching_m * touching_m, dynamics2d ? &close_pairs_ : nullptr, close_sq_m2_);
+                      touching_m * touching_m, &close_pairs_, close_sq_m2_);
+  if (touching_pairs > 0) count_touching_robots(touching_m * touching_m);
+}
+
+void WorldState::count_touching_robots(double touching_sq_m2) {
+  // Robots touching at least one other, as the instrumented ARGoS runs count them (a robot
+  // touching two counts once); the touching pairs are among the close ones.
+  for (const auto& [i, j] : close_pairs_) {
+    if (distance_sq(positions[i], positions[j]) >= touching_sq_m2) continue;
+    for (const std::uint32_t robot : {i, j}) {
+      touching_robot_ticks_ += !touching_[robot];
+      touching_[robot] = 1;
+    }
+  }
+  for (const auto& [i, j] : close_pairs_) touching_[i] = touching_[j] = 0;
 }
 
 void WorldState::gather_contact_bodies() {
@@ -193,8 +203,8 @@ void WorldState::gather_contact_bodies() {
     body.position = positions[robot];
     // A body that moved freely last tick has the velocity of its wheels (make_tick_motion_table).
     body.velocity =
-        heading_dirs[robot] * linear(mover_speeds_[static_cast<int>(applied_wheels_[robot])]);
-    const WheelCommand now = mover_speeds_[static_cast<int>(movers[robot].wheels)];
+        heading_dirs[robot] * linear(mover_.speeds[static_cast<int>(applied_wheels_[robot])]);
+    const WheelCommand now = mover_.speeds[static_cast<int>(movers[robot].wheels)];
     body.drive_velocity = heading_dirs[robot] * linear(now);
     body.spin_rad_per_s = angular(now);
     solver_index_[robot] = static_cast<std::int32_t>(solver_bodies_.size());
@@ -215,7 +225,10 @@ void WorldState::gather_contact_bodies() {
 
 void WorldState::solve_contacts() {
   unsettled_.clear();
-  if (solver_bodies_.empty()) return;
+  if (solver_bodies_.empty()) {
+    contact_solver_.skip_tick();
+    return;
+  }
   contact_solver_.solve(solver_bodies_, solver_pairs_);
   for (const SolverBody& body : solver_bodies_) {
     positions[body.robot] = body.position;
@@ -224,8 +237,7 @@ void WorldState::solve_contacts() {
   }
 }
 
-void WorldState::apply_command(std::uint32_t robot, const Command& command,
-                               const MoverConstants& mover) {
+void WorldState::apply_command(std::uint32_t robot, const Command& command) {
   if (command.pickup >= 0 && carried[robot] < 0 &&
       resource_grid.contains(static_cast<UniformGrid::Index>(command.pickup))) {
     resource_grid.remove(static_cast<UniformGrid::Index>(command.pickup));
@@ -242,11 +254,12 @@ void WorldState::apply_command(std::uint32_t robot, const Command& command,
   }
   if (command.stop) mover_stop(movers[robot]);
   if (command.set_target)
-    mover_set_target(movers[robot], mover, command.target, command.heading_to_nest,
+    mover_set_target(movers[robot], mover_, command.target, command.heading_to_nest,
                      positions[robot], motion_rng_);
 }
 
-void WorldState::step_movers(const MoverConstants& mover) {
+void WorldState::step_movers() {
+  const MoverConstants& mover = mover_;
   // Most robots, most ticks: nothing within proximity reach and a primitive still running,
   // which only counts down. That case is done here for all robots without a branch (which
   // robot takes it is as good as random to a branch predictor). The others go to lists by
@@ -293,7 +306,7 @@ SceneInfo WorldState::scene_info() const {
   scene.nest_radius_m = kNestRadius_m;
   scene.robot_radius_m = kRobotRadius_m;
   scene.ticks_per_second = static_cast<double>(config_.run.ticks_per_second);
-  scene.algorithm = kAlgorithmNames[static_cast<size_t>(config_.swarm.algorithm)];
+  scene.algorithm = Registry::names.at(static_cast<std::size_t>(config_.swarm.algorithm));
   scene.resources = resource_positions;
   return scene;
 }
@@ -336,8 +349,8 @@ void WorldState::append_motion_extras(std::vector<std::pair<std::string, double>
   std::int64_t collisions = 0;
   for (const auto& m : movers) collisions += m.collisions;
   extras.emplace_back("avoidance_manoeuvres", static_cast<double>(collisions));
-  // A robot touching two others counts twice.
-  extras.emplace_back("contact_robot_s", 2.0 * static_cast<double>(touching_pair_ticks_) * dt_s_);
+  // Robot-seconds spent touching at least one other robot.
+  extras.emplace_back("contact_robot_s", static_cast<double>(touching_robot_ticks_) * dt_s_);
   const auto carry = carry_durations_s(events);
   extras.emplace_back("carry_median_s", carry.empty() ? std::nan("") : median_of(carry));
   extras.emplace_back("carry_mean_s", carry.empty() ? std::nan("") : mean_of(carry));

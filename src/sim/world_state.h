@@ -35,16 +35,18 @@ class WorldState {
   /// Physics phase: wheel commands of the last tick, contacts, spatial re-index.
   void move_robots();
   /// Applies a controller command: pickup, delivery, stop, new target.
-  void apply(std::uint32_t robot, const Command& command, const MoverConstants& mover) {
+  void apply(std::uint32_t robot, const Command& command) {
     const bool retarget =
         command.set_target &&
-        !mover_target_unchanged(movers[robot], mover, command.target, command.heading_to_nest);
+        !mover_target_unchanged(movers[robot], mover_, command.target, command.heading_to_nest);
     if (command.pickup >= 0 || command.deliver || command.stop || retarget)
-      apply_command(robot, command, mover);
+      apply_command(robot, command);
   }
   /// Mover phase: collision avoidance and primitives for every robot; writes the wheel
   /// commands the physics applies next tick.
-  void step_movers(const MoverConstants& mover);
+  void step_movers();
+  /// The mover's per-run constants (speeds, tolerances, forage square), made once.
+  const MoverConstants& mover() const { return mover_; }
   /// CPFA collision vector of the proximity ring (robot frame).
   Vec2 proximity(std::uint32_t robot) const {
     if (!in_reach_.any(robot)) return {};  // most robots, most ticks
@@ -77,21 +79,25 @@ class WorldState {
  private:
   /// True once some robot has moved half the Verlet skin since the list was built.
   bool neighbours_stale() const;
-  void apply_command(std::uint32_t robot, const Command& command, const MoverConstants& mover);
+  void apply_command(std::uint32_t robot, const Command& command);
   void find_neighbours();
+  /// Adds the robots touching another this tick to the telemetry.
+  void count_touching_robots(double touching_sq_m2);
   /// dynamics2d contacts: the bodies that may touch this tick, as they start it.
   void gather_contact_bodies();
   /// ... and their motion through the tick (after the free motion of integrate_primitives).
   void solve_contacts();
 
   const SimConfig& config_;
+  MoverConstants mover_;
   double nest_radius_sq_;
   double dt_s_;
   UniformGrid robot_grid_;
   NeighbourList neighbours_;  ///< Verlet list: pairs within reach + skin, rebuilt when stale
   std::vector<Vec2> listed_positions_;  ///< positions when neighbours_ was built
   ReachLists in_reach_;  ///< robots within proximity reach, after this tick's contacts
-  std::int64_t touching_pair_ticks_ = 0;  ///< telemetry: pairs in contact, summed over ticks
+  std::int64_t touching_robot_ticks_ = 0;  ///< telemetry: robots touching another, over ticks
+  std::vector<std::uint8_t> touching_;     ///< count_touching_robots scratch
   // dynamics2d contacts (MotionParams::contact_model).
   ContactSolver contact_solver_;
   std::vector<NeighbourList::Pair> close_pairs_;   ///< may touch next tick (robot ids)
@@ -105,7 +111,6 @@ class WorldState {
   std::vector<std::uint32_t> planning_movers_;  ///< step_movers scratch
   std::vector<std::uint32_t> popping_movers_;   ///< step_movers scratch
   ProximityRing proximity_ring_;
-  std::array<WheelCommand, 4> mover_speeds_;  ///< wheel speeds of each Primitive
   TickMotionTable tick_motions_;           ///< per tick, by the last and this tick's wheel speeds
   std::vector<Primitive> applied_wheels_;  ///< wheel speeds each body moved with last tick
   GridBounds robot_bounds_;

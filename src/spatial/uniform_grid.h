@@ -84,7 +84,6 @@ class UniformGrid {
   }
   int cell_of(Vec2 p) const { return cell_y(p.y) * cells_x_ + cell_x(p.x); }
   int cells_x() const { return cells_x_; }
-  int cells_y() const { return cells_y_; }
   int cell_count() const { return cells_x_ * cells_y_; }
   double cell_size_m() const { return cell_size_m_; }
   // Slots: points stored in cell order. Cell c's live points are the slots

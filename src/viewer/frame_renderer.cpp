@@ -33,7 +33,7 @@ struct Ctx {
   double q;  ///< quantum_m
   double mx(std::int32_t x) const { return v.sx(x * q); }
   double my(std::int32_t y) const { return v.sy(y * q); }
-  bool shown(Layer l) const { return sf::shown(f.layers, l); }
+  bool shown(std::string_view key) const { return f.hidden.shown(key); }
 };
 
 void set_color(cairo_t* cr, std::string_view hex, double alpha = 1.0) {
@@ -54,23 +54,23 @@ std::string_view state_color(std::uint8_t state) {
 void draw_floor(const Ctx& c) {
   set_named(c.cr, "backdrop");
   cairo_paint(c.cr);
-  if (!c.shown(Layer::kArena)) return;
+  if (!c.shown("arena")) return;
   set_named(c.cr, "floor");
   cairo_rectangle(c.cr, c.v.sx(-c.v.half), c.v.sy(c.v.half), 2 * c.v.half * c.v.scale,
                   2 * c.v.half * c.v.scale);
   cairo_fill(c.cr);
 }
 
-void draw_heatmap(const Ctx& c) {
-  const RecGrid& g = c.f.sample.grid;
-  if (!c.shown(Layer::kHeatmap) || g.cols == 0) return;
-  const std::int32_t max = *std::max_element(g.visits.begin(), g.visits.end());
+void draw_heatmap(const Ctx& c, const RecLayerSpec& spec, const RecLayer& layer) {
+  const RecGrid& g = layer.grid;
+  if (g.cols == 0) return;
+  const std::int32_t max = *std::max_element(g.counts.begin(), g.counts.end());
   if (max <= 0) return;
   for (int r = 0; r < g.rows; ++r) {
     for (int col = 0; col < g.cols; ++col) {
-      const std::int32_t n = g.visits[static_cast<std::size_t>(r) * g.cols + col];
+      const std::int32_t n = g.counts[static_cast<std::size_t>(r) * g.cols + col];
       if (n <= 0) continue;
-      set_named(c.cr, "heat", kHeatMaxAlpha * n / max);
+      set_color(c.cr, spec.color, kHeatMaxAlpha * n / max);
       const double x = g.origin.x + col * g.cell_size_m, y = g.origin.y + (r + 1) * g.cell_size_m;
       cairo_rectangle(c.cr, c.v.sx(x), c.v.sy(y), g.cell_size_m * c.v.scale,
                       g.cell_size_m * c.v.scale);
@@ -80,7 +80,7 @@ void draw_heatmap(const Ctx& c) {
 }
 
 void draw_arena(const Ctx& c) {
-  if (!c.shown(Layer::kArena)) return;
+  if (!c.shown("arena")) return;
   cairo_t* cr = c.cr;
   set_named(cr, "arena_edge");
   cairo_set_line_width(cr, 1.5);
@@ -96,7 +96,7 @@ void draw_arena(const Ctx& c) {
 }
 
 void draw_trails(const Ctx& c) {
-  if (!c.shown(Layer::kTrails)) return;
+  if (!c.shown("trails")) return;
   cairo_set_line_width(c.cr, 1.2);
   cairo_set_line_join(c.cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t k = 0; k < c.f.sample.robots.size(); ++k) {
@@ -111,7 +111,7 @@ void draw_trails(const Ctx& c) {
 }
 
 void draw_resources(const Ctx& c) {
-  if (!c.shown(Layer::kResources)) return;
+  if (!c.shown("resources")) return;
   const auto status = resource_status_at(c.f.scene, c.f.events, c.f.sample.tick);
   const double r = std::max(kResourceDrawRadius_m * c.v.scale, kMinPointRadius_px);
   cairo_set_line_width(c.cr, 1.0);
@@ -128,33 +128,31 @@ void draw_resources(const Ctx& c) {
   }
 }
 
-void draw_pheromones(const Ctx& c) {
-  if (!c.shown(Layer::kPheromones)) return;
+void draw_waypoints(const Ctx& c, const RecLayerSpec& spec, const RecLayer& layer) {
   const double r = std::max(1.5 * kPointDrawRadius_m * c.v.scale, kMinPointRadius_px + 1);
   cairo_set_line_width(c.cr, 1.0);
-  for (const RecPheromone& p : c.f.sample.pheromones) {
-    const double alpha = std::max(kMinPheromoneAlpha, p.weight / double(kWeightSteps));
-    set_named(c.cr, "pheromone", 0.5 * alpha);
+  for (const RecPoint& p : layer.points) {
+    const double alpha = std::max(kMinWaypointAlpha, p.weight / double(kWeightSteps));
+    set_color(c.cr, spec.color, 0.5 * alpha);
     cairo_move_to(c.cr, c.v.sx(0), c.v.sy(0));
-    cairo_line_to(c.cr, c.mx(p.position.x), c.my(p.position.y));
+    cairo_line_to(c.cr, c.mx(p.p.x), c.my(p.p.y));
     cairo_stroke(c.cr);
-    dot(c.cr, c.mx(p.position.x), c.my(p.position.y), r);
-    set_named(c.cr, "pheromone", alpha);
+    dot(c.cr, c.mx(p.p.x), c.my(p.p.y), r);
+    set_color(c.cr, spec.color, alpha);
     cairo_fill(c.cr);
   }
 }
 
-void draw_clusters(const Ctx& c) {
-  if (!c.shown(Layer::kClusters)) return;
+void draw_circles(const Ctx& c, const RecLayerSpec& spec, const RecLayer& layer) {
   cairo_t* cr = c.cr;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, std::max(10.0, std::round(c.v.size * 0.018)));
-  for (const RecCluster& k : c.f.sample.clusters) {
+  for (const RecCircle& k : layer.circles) {
     const double px = c.mx(k.center.x), py = c.my(k.center.y);
     dot(cr, px, py, std::max(k.radius * c.q * c.v.scale, 1.0));
-    set_named(cr, "cluster", kClusterFillAlpha);
+    set_color(cr, spec.color, kCircleFillAlpha);
     cairo_fill_preserve(cr);
-    set_named(cr, "cluster");
+    set_color(cr, spec.color);
     cairo_set_line_width(cr, 1.5);
     cairo_stroke(cr);
     cairo_move_to(cr, px - kMarkArm_px, py);
@@ -163,25 +161,48 @@ void draw_clusters(const Ctx& c) {
     cairo_line_to(cr, px, py + kMarkArm_px);
     cairo_stroke(cr);
     cairo_move_to(cr, px + kMarkArm_px + 2, py - kMarkArm_px - 2);
-    cairo_show_text(cr, std::to_string(k.visits).c_str());
+    cairo_show_text(cr, std::to_string(k.count).c_str());
   }
 }
 
-template <class Points, class Get>
-void draw_points(const Ctx& c, const Points& points, Get get, std::string_view fill, bool edge) {
+void draw_points(const Ctx& c, const RecLayerSpec& spec, const RecLayer& layer) {
   const double r = std::max(kPointDrawRadius_m * c.v.scale, kMinPointRadius_px);
   cairo_set_line_width(c.cr, 0.8);
-  for (const auto& item : points) {
-    const QPoint p = get(item);
-    dot(c.cr, c.mx(p.x), c.my(p.y), r);
-    set_named(c.cr, fill);
-    if (!edge) {
+  for (const RecPoint& p : layer.points) {
+    dot(c.cr, c.mx(p.p.x), c.my(p.p.y), r);
+    set_color(c.cr, spec.color);
+    if (spec.edge_color.empty()) {
       cairo_fill(c.cr);
       continue;
     }
     cairo_fill_preserve(c.cr);
-    set_named(c.cr, "repulsive_edge");
+    set_color(c.cr, spec.edge_color);
     cairo_stroke(c.cr);
+  }
+}
+
+/// The algorithm's layers: heat maps (`under` = true, drawn over the floor) or the others
+/// (drawn over the resources), each in the order the algorithm lists them.
+void draw_layers(const Ctx& c, bool under) {
+  const auto& specs = c.f.scene.layers;
+  for (std::size_t k = 0; k < specs.size() && k < c.f.sample.layers.size(); ++k) {
+    const RecLayerSpec& spec = specs[k];
+    if ((spec.kind == LayerKind::kHeatmap) != under || !c.shown(spec.key)) continue;
+    const RecLayer& layer = c.f.sample.layers[k];
+    switch (spec.kind) {
+      case LayerKind::kHeatmap:
+        draw_heatmap(c, spec, layer);
+        break;
+      case LayerKind::kWaypoints:
+        draw_waypoints(c, spec, layer);
+        break;
+      case LayerKind::kCircles:
+        draw_circles(c, spec, layer);
+        break;
+      case LayerKind::kPoints:
+        draw_points(c, spec, layer);
+        break;
+    }
   }
 }
 
@@ -211,7 +232,7 @@ void draw_robot(const Ctx& c, const RecRobot& b, bool selected) {
 void draw_target(const Ctx& c) {
   const auto& robots = c.f.sample.robots;
   const int k = c.f.selected_robot;
-  if (!c.shown(Layer::kTarget) || k < 0 || k >= static_cast<int>(robots.size())) return;
+  if (!c.shown("target") || k < 0 || k >= static_cast<int>(robots.size())) return;
   const RecRobot& b = robots[k];
   if (!b.has_target) return;
   cairo_t* cr = c.cr;
@@ -239,27 +260,12 @@ void draw_frame(cairo_t* cr, const FrameInput& f, int size_px) {
   const View v(f.scene, size_px);
   const Ctx c{cr, v, f, f.scene.quantum_m};
   draw_floor(c);
-  draw_heatmap(c);
+  draw_layers(c, /*under=*/true);
   draw_arena(c);
   draw_trails(c);
   draw_resources(c);
-  draw_pheromones(c);
-  draw_clusters(c);
-  if (c.shown(Layer::kMembers)) {
-    for (const RecCluster& k : f.sample.clusters) {
-      draw_points(
-          c, k.members, [](const QPoint& p) { return p; }, "member", false);
-    }
-  }
-  if (c.shown(Layer::kSingletons)) {
-    draw_points(
-        c, f.sample.singletons, [](const QPoint& p) { return p; }, "repulsive", true);
-  }
-  if (c.shown(Layer::kRepulsive)) {
-    draw_points(
-        c, f.sample.repulsive, [](const TaggedPoint& p) { return p.p; }, "repulsive", false);
-  }
-  if (c.shown(Layer::kRobots)) {
+  draw_layers(c, /*under=*/false);
+  if (c.shown("robots")) {
     for (std::size_t k = 0; k < f.sample.robots.size(); ++k) {
       draw_robot(c, f.sample.robots[k], static_cast<int>(k) == f.selected_robot);
     }

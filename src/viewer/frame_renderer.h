@@ -34,7 +34,7 @@ struct FrameInput {
   const RecSample& sample;
   const TrailHistory& trails;
   const std::vector<RecEvent>& events;
-  LayerSet layers = default_layers();
+  HiddenLayers hidden = {};
   int selected_robot = -1;  ///< draws this robot's target when >= 0
 };
 

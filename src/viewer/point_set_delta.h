@@ -1,5 +1,5 @@
 #pragma once
-// Delta coding of unordered point lists (repulsive points, singletons, cluster members):
+// Delta coding of unordered point lists (the points of a kPoints layer, e.g. ARPC's):
 // a sample stores which held entries disappeared and which values are new, so a layer
 // that grows by a few points costs a few bytes. Both sides hold the list in the order
 // produced by apply_delta (survivors in held order, then additions).
@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "viewer/byte_io.h"
+#include "core/byte_io.h"
 #include "viewer/recording.h"
 
 namespace sf {
@@ -63,7 +63,8 @@ inline void write_item(ByteWriter& out, const QPoint& p) {
   out.zigzag(p.x);
   out.zigzag(p.y);
 }
-inline void write_item(ByteWriter& out, const TaggedPoint& p) {
+/// A kPoints layer's point: position and tag (its weight is not recorded).
+inline void write_item(ByteWriter& out, const RecPoint& p) {
   write_item(out, p.p);
   out.zigzag(p.tag);
 }
@@ -72,9 +73,10 @@ inline void read_item(ByteReader& in, QPoint& p) {
   p.x = read_int32(in);
   p.y = read_int32(in);
 }
-inline void read_item(ByteReader& in, TaggedPoint& p) {
+inline void read_item(ByteReader& in, RecPoint& p) {
   read_item(in, p.p);
   p.tag = read_int32(in);
+  p.weight = 0;
 }
 
 template <class T>
@@ -98,7 +100,7 @@ PointSetDelta<T> read_delta(ByteReader& in, std::size_t held_size) {
   for (std::size_t k = 0; k < delta.removed.size(); ++k) {
     const std::uint64_t gap = in.varint();
     if ((k > 0 && gap == 0) || gap >= held_size || index + gap >= held_size) {
-      throw RecordingError("bad point-set removal index");
+      throw DecodeError("bad point-set removal index");
     }
     index += static_cast<std::size_t>(gap);
     delta.removed[k] = index;

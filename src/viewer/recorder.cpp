@@ -37,9 +37,9 @@ void Recorder::on_start(const SceneInfo& info) {
 void Recorder::on_sample(const Snapshot& snapshot) {
   if (!started_) throw std::logic_error("Recorder::on_sample before on_start");
   if (samples_ > 0 && snapshot.tick <= held_.tick) return;
-  RecSample next = quantise_snapshot(snapshot, scene_.quantum_m);
+  RecSample next = quantise_snapshot(snapshot, scene_);
   scene_.robot_count = std::max<std::int64_t>(scene_.robot_count, next.robots.size());
-  encode_sample(next, samples_ > 0 ? &previous_ : nullptr, held_, sample_bytes_);
+  encode_sample(scene_, next, samples_ > 0 ? &previous_ : nullptr, held_, sample_bytes_);
   previous_ = std::move(next);
   ++samples_;
 }
@@ -66,7 +66,7 @@ RecordingReader::RecordingReader(std::span<const std::uint8_t> bytes) : in_(byte
 
 bool RecordingReader::next(RecSample& state) {
   if (samples_read_ == sample_count_) return false;
-  decode_sample(in_, state);
+  decode_sample(in_, scene_, state);
   ++samples_read_;
   return true;
 }

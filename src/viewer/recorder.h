@@ -7,10 +7,10 @@
 #include <span>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "sim/run_result.h"
 #include "sim/simulation.h"
 #include "sim/snapshot.h"
-#include "viewer/byte_io.h"
 #include "viewer/recording.h"
 
 namespace sf {
@@ -66,7 +66,7 @@ class Recorder {
 /// Streams a recording sample by sample.
 class RecordingReader {
  public:
-  /// Parses the header; throws RecordingError if the bytes are not a valid recording.
+  /// Parses the header; throws DecodeError if the bytes are not a valid recording.
   explicit RecordingReader(std::span<const std::uint8_t> bytes);
 
   const RecScene& scene() const { return scene_; }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "viewer/layer_codec.h"
 #include "viewer/point_set_delta.h"
@@ -49,27 +51,51 @@ void decode_robots(ByteReader& in, std::vector<RecRobot>& robots) {
     if (!r.has_target) {
       r.target = {};
     } else if (flags & kSameTargetFlag) {
-      if (!had_target) throw RecordingError("robot keeps a target it never had");
+      if (!had_target) throw DecodeError("robot keeps a target it never had");
     } else {
       read_item(in, r.target);
     }
   }
 }
 
-void encode_pheromones(const std::vector<RecPheromone>& pheromones, ByteWriter& out) {
-  out.varint(pheromones.size());
-  for (const RecPheromone& p : pheromones) {
-    write_item(out, p.position);
-    out.u8(p.weight);
-  }
+void encode_layer_spec(const RecLayerSpec& spec, ByteWriter& out) {
+  out.str(spec.key);
+  out.str(spec.label);
+  out.u8(static_cast<std::uint8_t>(spec.kind));
+  out.str(spec.color);
+  out.str(spec.edge_color);
 }
 
-void decode_pheromones(ByteReader& in, std::vector<RecPheromone>& pheromones) {
-  pheromones.resize(in.count());
-  for (RecPheromone& p : pheromones) {
-    read_item(in, p.position);
-    p.weight = in.u8();
+RecLayerSpec decode_layer_spec(ByteReader& in) {
+  RecLayerSpec spec;
+  spec.key = in.str();
+  spec.label = in.str();
+  const std::uint8_t kind = in.u8();
+  if (kind >= kLayerKindCount) throw DecodeError("bad layer kind " + std::to_string(kind));
+  spec.kind = static_cast<LayerKind>(kind);
+  spec.color = in.str();
+  spec.edge_color = in.str();
+  return spec;
+}
+
+RecLayer quantise_layer(const Layer& layer, LayerKind kind, double quantum_m) {
+  RecLayer out;
+  for (const LayerPoint& p : layer.points) {
+    const bool weighted = kind == LayerKind::kWaypoints;
+    out.points.push_back({quantise(p.position, quantum_m), weighted ? 0 : p.tag,
+                          weighted ? quantise_weight(p.weight) : std::uint8_t{0}});
   }
+  for (const LayerCircle& c : layer.circles) {
+    out.circles.push_back({c.id, quantise(c.centre, quantum_m),
+                           quantise_length(c.radius_m, quantum_m),
+                           std::max<std::int64_t>(c.count, 0)});
+  }
+  std::sort(out.circles.begin(), out.circles.end(),
+            [](const RecCircle& a, const RecCircle& b) { return a.id < b.id; });
+  const LayerGrid& g = layer.grid;
+  if (g.cols > 0 && g.rows > 0) out.grid = {g.cols, g.rows, g.cell_size_m, g.origin, g.counts};
+  out.grid.counts.resize(static_cast<std::size_t>(out.grid.cols) * out.grid.rows, 0);
+  return out;
 }
 
 void encode_event(const RecEvent& e, std::int64_t previous_tick, ByteWriter& out) {
@@ -84,8 +110,7 @@ RecEvent decode_event(ByteReader& in, std::int64_t previous_tick) {
   RecEvent e;
   e.tick = previous_tick + static_cast<std::int64_t>(in.varint());
   const std::uint8_t kind = in.u8();
-  if (kind > static_cast<std::uint8_t>(EventKind::kDelivery))
-    throw RecordingError("bad event kind");
+  if (kind > static_cast<std::uint8_t>(EventKind::kDelivery)) throw DecodeError("bad event kind");
   e.kind = static_cast<EventKind>(kind);
   e.robot = read_int32(in);
   e.resource = read_int32(in);
@@ -99,7 +124,7 @@ std::int32_t read_int32(ByteReader& in) {
   const std::int64_t v = in.zigzag();
   if (v < std::numeric_limits<std::int32_t>::min() ||
       v > std::numeric_limits<std::int32_t>::max()) {
-    throw RecordingError("value out of 32-bit range");
+    throw DecodeError("value out of 32-bit range");
   }
   return static_cast<std::int32_t>(v);
 }
@@ -113,11 +138,16 @@ RecScene quantise_scene(const SceneInfo& info, std::int64_t sample_every_ticks) 
   scene.sample_every_ticks = sample_every_ticks;
   scene.algorithm = std::string(info.algorithm);
   for (std::string_view name : info.state_names) scene.state_names.emplace_back(name);
+  for (const LayerSpec& l : info.layers) {
+    scene.layers.push_back({std::string(l.key), std::string(l.label), l.kind, std::string(l.color),
+                            std::string(l.edge_color)});
+  }
   for (Vec2 p : info.resources) scene.resources.push_back(quantise(p, scene.quantum_m));
   return scene;
 }
 
-RecSample quantise_snapshot(const Snapshot& s, double quantum_m) {
+RecSample quantise_snapshot(const Snapshot& s, const RecScene& scene) {
+  const double quantum_m = scene.quantum_m;
   RecSample out;
   out.tick = s.tick;
   for (const RobotSnapshot& r : s.robots) {
@@ -125,27 +155,11 @@ RecSample quantise_snapshot(const Snapshot& s, double quantum_m) {
                           r.carrying, r.has_target,
                           r.has_target ? quantise(r.target, quantum_m) : QPoint{}});
   }
-  for (const PheromoneSnapshot& p : s.pheromones) {
-    out.pheromones.push_back({quantise(p.position, quantum_m), quantise_weight(p.weight)});
-  }
-  for (const RecordedPoint& p : s.repulsive_points) {
-    out.repulsive.push_back({quantise(p.position, quantum_m), p.robot});
-  }
-  for (Vec2 p : s.singletons) out.singletons.push_back(quantise(p, quantum_m));
-  for (const ClusterSnapshot& c : s.clusters) {
-    RecCluster rc{c.id,
-                  quantise(c.center, quantum_m),
-                  quantise_length(c.radius_m, quantum_m),
-                  std::max<std::int64_t>(c.visits, 0),
-                  {}};
-    for (Vec2 m : c.members) rc.members.push_back(quantise(m, quantum_m));
-    out.clusters.push_back(std::move(rc));
-  }
-  std::sort(out.clusters.begin(), out.clusters.end(),
-            [](const RecCluster& a, const RecCluster& b) { return a.id < b.id; });
-  const VisitGridSnapshot& g = s.visit_grid;
-  if (g.cols > 0 && g.rows > 0) out.grid = {g.cols, g.rows, g.cell_size_m, g.origin, g.visits};
-  out.grid.visits.resize(static_cast<std::size_t>(out.grid.cols) * out.grid.rows, 0);
+  if (s.layers.size() != scene.layers.size())
+    throw std::logic_error("a snapshot with " + std::to_string(s.layers.size()) +
+                           " layers for a scene with " + std::to_string(scene.layers.size()));
+  for (std::size_t k = 0; k < s.layers.size(); ++k)
+    out.layers.push_back(quantise_layer(s.layers[k], scene.layers[k].kind, quantum_m));
   return out;
 }
 
@@ -167,6 +181,8 @@ void encode_header(const RecScene& scene, const std::vector<RecEvent>& events,
   out.str(scene.algorithm);
   out.varint(scene.state_names.size());
   for (const std::string& name : scene.state_names) out.str(name);
+  out.varint(scene.layers.size());
+  for (const RecLayerSpec& layer : scene.layers) encode_layer_spec(layer, out);
   out.varint(scene.resources.size());
   for (const QPoint& p : scene.resources) write_item(out, p);
   out.varint(static_cast<std::uint64_t>(scene.robot_count));
@@ -181,11 +197,10 @@ void encode_header(const RecScene& scene, const std::vector<RecEvent>& events,
 
 DecodedHeader decode_header(ByteReader& in) {
   for (char c : kRecordingMagic) {
-    if (in.u8() != static_cast<std::uint8_t>(c))
-      throw RecordingError("not a swarmforage recording");
+    if (in.u8() != static_cast<std::uint8_t>(c)) throw DecodeError("not a swarmforage recording");
   }
   if (const std::uint8_t v = in.u8(); v != kRecordingVersion) {
-    throw RecordingError("unsupported recording version " + std::to_string(v));
+    throw DecodeError("unsupported recording version " + std::to_string(v));
   }
   DecodedHeader h;
   RecScene& s = h.scene;
@@ -194,18 +209,20 @@ DecodedHeader decode_header(ByteReader& in) {
   s.robot_radius_m = in.f64();
   s.ticks_per_second = in.f64();
   s.quantum_m = in.f64();
-  if (!(s.quantum_m > 0.0) || !(s.ticks_per_second > 0.0)) throw RecordingError("bad header");
+  if (!(s.quantum_m > 0.0) || !(s.ticks_per_second > 0.0)) throw DecodeError("bad header");
   s.sample_every_ticks = static_cast<std::int64_t>(in.varint());
   s.algorithm = in.str();
   const std::size_t states = in.count();
-  if (states > kMaxStates)
-    throw RecordingError("implausible state count " + std::to_string(states));
+  if (states > kMaxStates) throw DecodeError("implausible state count " + std::to_string(states));
   s.state_names.resize(states);
   for (std::string& name : s.state_names) name = in.str();
+  const std::size_t layers = in.count();
+  if (layers > kMaxLayers) throw DecodeError("implausible layer count " + std::to_string(layers));
+  for (std::size_t k = 0; k < layers; ++k) s.layers.push_back(decode_layer_spec(in));
   s.resources.resize(in.count());
   for (QPoint& p : s.resources) read_item(in, p);
   const std::uint64_t robots = in.varint();
-  if (robots > kMaxRobots) throw RecordingError("implausible robot count");
+  if (robots > kMaxRobots) throw DecodeError("implausible robot count");
   s.robot_count = static_cast<std::int64_t>(robots);
   h.events.resize(in.count());
   std::int64_t previous_tick = 0;
@@ -219,57 +236,35 @@ DecodedHeader decode_header(ByteReader& in) {
   return h;
 }
 
-void encode_sample(const RecSample& next, const RecSample* previous, RecSample& held,
-                   ByteWriter& out) {
+void encode_sample(const RecScene& scene, const RecSample& next, const RecSample* previous,
+                   RecSample& held, ByteWriter& out) {
   out.varint(static_cast<std::uint64_t>(std::max<std::int64_t>(next.tick - held.tick, 0)));
   held.tick = std::max(next.tick, held.tick);
   encode_robots(next.robots, held.robots, out);
   held.robots = next.robots;
 
-  // A layer identical to the previous input (same order) needs no multiset diff.
-  const auto repulsive = previous && previous->repulsive == next.repulsive
-                             ? PointSetDelta<TaggedPoint>{}
-                             : diff_point_sets(held.repulsive, next.repulsive);
-  const auto singletons = previous && previous->singletons == next.singletons
-                              ? PointSetDelta<QPoint>{}
-                              : diff_point_sets(held.singletons, next.singletons);
-  const ClusterDelta clusters =
-      diff_clusters(held.clusters, next.clusters, previous ? &previous->clusters : nullptr);
-  const bool grid_changed =
-      !held.grid.same_geometry(next.grid) || held.grid.visits != next.grid.visits;
-  std::uint8_t mask = 0;
-  if (held.pheromones != next.pheromones) mask |= kPheromonesChanged;
-  if (!repulsive.empty()) mask |= kRepulsiveChanged;
-  if (!singletons.empty()) mask |= kSingletonsChanged;
-  if (!clusters.empty()) mask |= kClustersChanged;
-  if (grid_changed) mask |= kGridChanged;
-  out.u8(mask);
-
-  if (mask & kPheromonesChanged) encode_pheromones(next.pheromones, out);
-  held.pheromones = next.pheromones;
-  if (mask & kRepulsiveChanged) write_delta(out, repulsive);
-  apply_delta(held.repulsive, repulsive);
-  if (mask & kSingletonsChanged) write_delta(out, singletons);
-  apply_delta(held.singletons, singletons);
-  if (mask & kClustersChanged) write_cluster_delta(out, clusters);
-  apply_cluster_delta(held.clusters, clusters);
-  if (mask & kGridChanged) encode_grid(next.grid, held.grid, out);
+  held.layers.resize(scene.layers.size());
+  const bool comparable = previous && previous->layers.size() == next.layers.size();
+  std::uint64_t mask = 0;
+  ByteWriter changes;
+  for (std::size_t k = 0; k < next.layers.size(); ++k) {
+    const RecLayer* last = comparable ? &previous->layers[k] : nullptr;
+    if (encode_layer(scene.layers[k].kind, next.layers[k], last, held.layers[k], changes))
+      mask |= std::uint64_t{1} << k;
+  }
+  out.varint(mask);
+  out.append(changes.bytes());
 }
 
-void decode_sample(ByteReader& in, RecSample& state) {
+void decode_sample(ByteReader& in, const RecScene& scene, RecSample& state) {
   state.tick += static_cast<std::int64_t>(in.varint());
   decode_robots(in, state.robots);
-  const std::uint8_t mask = in.u8();
-  if (mask & kPheromonesChanged) decode_pheromones(in, state.pheromones);
-  if (mask & kRepulsiveChanged) {
-    apply_delta(state.repulsive, read_delta<TaggedPoint>(in, state.repulsive.size()));
-  }
-  if (mask & kSingletonsChanged) {
-    apply_delta(state.singletons, read_delta<QPoint>(in, state.singletons.size()));
-  }
-  if (mask & kClustersChanged)
-    apply_cluster_delta(state.clusters, read_cluster_delta(in, state.clusters));
-  if (mask & kGridChanged) decode_grid(in, state.grid);
+  state.layers.resize(scene.layers.size());
+  const std::uint64_t mask = in.varint();
+  if (scene.layers.size() < kMaxLayers && (mask >> scene.layers.size()) != 0)
+    throw DecodeError("sample changes a layer the scene does not have");
+  for (std::size_t k = 0; k < scene.layers.size(); ++k)
+    if (mask & (std::uint64_t{1} << k)) decode_layer(scene.layers[k].kind, in, state.layers[k]);
 }
 
 }  // namespace sf

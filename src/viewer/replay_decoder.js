@@ -42,7 +42,9 @@ class SfReader {
 
 const SF_ROBOT_FIELDS = 7;  // x, y, heading_rad, state, flags (1 carrying, 2 target, 4 same target), tx, ty
 const SF_CHECKPOINT_EVERY = 32;
-const SF_LAYER_BITS = { pheromones: 1, repulsive: 2, singletons: 4, clusters: 8, grid: 16 };
+// Layer kinds (core/layers.h), by their byte in the header.
+const SF_LAYER_KINDS = ["points", "waypoints", "circles", "heatmap"];
+const SF_MAX_LAYERS = 32;
 
 function sfReadPoint(r, q) { return [r.zigzag() * q, r.zigzag() * q]; }
 
@@ -50,7 +52,7 @@ function sfReadHeader(r) {
   const magic = String.fromCharCode(r.u8(), r.u8(), r.u8(), r.u8());
   if (magic !== "SFRC") throw new Error("not a swarmforage recording");
   const version = r.u8();
-  if (version !== 1) throw new Error("unsupported recording version " + version);
+  if (version !== 2) throw new Error("unsupported recording version " + version);
   const scene = { arena_size_m: r.f64(), nest_radius_m: r.f64(), robot_radius_m: r.f64(),
                   ticks_per_second: r.f64(), quantum_m: r.f64() };
   const q = scene.quantum_m;
@@ -58,6 +60,14 @@ function sfReadHeader(r) {
   scene.algorithm = r.str();
   scene.state_names = [];
   for (let n = r.varint(); n > 0; n--) scene.state_names.push(r.str());
+  scene.layers = [];
+  const layerCount = r.varint();
+  if (layerCount > SF_MAX_LAYERS) throw new Error("implausible layer count " + layerCount);
+  for (let n = layerCount; n > 0; n--) {
+    const key = r.str(), label = r.str(), kind = SF_LAYER_KINDS[r.u8()];
+    if (!kind) throw new Error("bad layer kind");
+    scene.layers.push({ key, label, kind, color: r.str(), edge_color: r.str() });
+  }
   scene.resources = [];
   for (let n = r.varint(); n > 0; n--) scene.resources.push(sfReadPoint(r, q));
   scene.robot_count = r.varint();
@@ -74,7 +84,7 @@ function sfReadHeader(r) {
 }
 
 // Point-set delta: removal indices (ascending gaps) into `held`, then added items.
-function sfApplyPointDelta(r, held, q, tagged) {
+function sfApplyPointDelta(r, held, q) {
   const removed = new Set();
   let index = 0;
   for (let n = r.varint(), k = 0; k < n; k++) {
@@ -85,13 +95,13 @@ function sfApplyPointDelta(r, held, q, tagged) {
   const out = removed.size ? held.filter((_, i) => !removed.has(i)) : held.slice();
   for (let n = r.varint(); n > 0; n--) {
     const p = sfReadPoint(r, q);
-    if (tagged) p.push(r.zigzag());
+    p.push(r.zigzag());
     out.push(p);
   }
   return out;
 }
 
-function sfApplyClusterDelta(r, clusters, q) {
+function sfApplyCircleDelta(r, circles, q) {
   const removed = new Set();
   let id = 0;
   for (let n = r.varint(), k = 0; k < n; k++) {
@@ -99,14 +109,12 @@ function sfApplyClusterDelta(r, clusters, q) {
     removed.add(id);
   }
   const byId = new Map();
-  for (const c of clusters) if (!removed.has(c.id)) byId.set(c.id, c);
+  for (const c of circles) if (!removed.has(c.id)) byId.set(c.id, c);
   for (let n = r.varint(); n > 0; n--) {
     const cid = r.zigzag();
     const [cx, cy] = sfReadPoint(r, q);
-    const radius = r.zigzag() * q, visits = r.zigzag();
-    const old = byId.get(cid);
-    const members = sfApplyPointDelta(r, old ? old.members : [], q, false);
-    byId.set(cid, { id: cid, cx, cy, radius, visits, members });
+    const radius = r.zigzag() * q, count = r.zigzag();
+    byId.set(cid, { id: cid, cx, cy, radius, count });
   }
   return Array.from(byId.values()).sort((a, b) => a.id - b.id);
 }
@@ -115,27 +123,44 @@ function sfApplyGrid(r, grid) {
   let g = grid;
   if (r.u8() !== 0) {
     const cols = r.varint(), rows = r.varint();
-    g = { cols, rows, cell: r.f64(), ox: r.f64(), oy: r.f64(), visits: new Int32Array(cols * rows) };
+    g = { cols, rows, cell: r.f64(), ox: r.f64(), oy: r.f64(), counts: new Int32Array(cols * rows) };
   } else {
-    g = Object.assign({}, grid, { visits: grid.visits.slice() });
+    g = Object.assign({}, grid, { counts: grid.counts.slice() });
   }
   let index = 0;
   for (let n = r.varint(), k = 0; k < n; k++) {
     index += r.varint();
-    if (index >= g.visits.length) throw new Error("bad grid cell index");
-    g.visits[index] = r.zigzag();
+    if (index >= g.counts.length) throw new Error("bad grid cell index");
+    g.counts[index] = r.zigzag();
   }
   return g;
 }
 
-function sfEmptyLayers() {
-  return { pheromones: [], repulsive: [], singletons: [], clusters: [],
-           grid: { cols: 0, rows: 0, cell: 0, ox: 0, oy: 0, visits: new Int32Array(0) } };
+function sfEmptyLayer(kind) {
+  if (kind === "heatmap") return { cols: 0, rows: 0, cell: 0, ox: 0, oy: 0, counts: new Int32Array(0) };
+  return [];
+}
+
+// Layer contents, index = scene.layers: points [[x, y, tag]], waypoints [[x, y, weight]],
+// circles [{id, cx, cy, radius, count}], heatmap {cols, rows, cell, ox, oy, counts}.
+function sfEmptyLayers(scene) { return scene.layers.map((l) => sfEmptyLayer(l.kind)); }
+
+function sfReadLayer(r, q, kind, held) {
+  if (kind === "points") return sfApplyPointDelta(r, held, q);
+  if (kind === "circles") return sfApplyCircleDelta(r, held, q);
+  if (kind === "heatmap") return sfApplyGrid(r, held);
+  const out = [];
+  for (let n = r.varint(); n > 0; n--) {
+    const p = sfReadPoint(r, q);
+    p.push(r.u8() / 255);
+    out.push(p);
+  }
+  return out;
 }
 
 // Reads one sample's tick delta and robots (into `robots` at `base` when given; flag 4 =
 // target as at `prevBase`), then returns the layer state after applying its layer deltas.
-function sfReadSample(r, q, layers, robots, base, prevBase) {
+function sfReadSample(r, q, scene, layers, robots, base, prevBase) {
   const dtick = r.varint();
   const count = r.varint();
   for (let k = 0; k < count; k++) {
@@ -153,20 +178,12 @@ function sfReadSample(r, q, layers, robots, base, prevBase) {
     }
     if (robots) robots.set([x, y, heading, state, flags, tx, ty], base + k * SF_ROBOT_FIELDS);
   }
-  const mask = r.u8();
-  const next = Object.assign({}, layers);
-  if (mask & SF_LAYER_BITS.pheromones) {
-    next.pheromones = [];
-    for (let n = r.varint(); n > 0; n--) {
-      const p = sfReadPoint(r, q);
-      p.push(r.u8() / 255);
-      next.pheromones.push(p);
-    }
-  }
-  if (mask & SF_LAYER_BITS.repulsive) next.repulsive = sfApplyPointDelta(r, layers.repulsive, q, true);
-  if (mask & SF_LAYER_BITS.singletons) next.singletons = sfApplyPointDelta(r, layers.singletons, q, false);
-  if (mask & SF_LAYER_BITS.clusters) next.clusters = sfApplyClusterDelta(r, layers.clusters, q);
-  if (mask & SF_LAYER_BITS.grid) next.grid = sfApplyGrid(r, layers.grid);
+  const mask = r.varint();
+  if (mask >= 2 ** scene.layers.length) throw new Error("sample changes a layer the scene does not have");
+  const next = layers.slice();
+  scene.layers.forEach((l, k) => {
+    if (Math.floor(mask / 2 ** k) % 2 === 1) next[k] = sfReadLayer(r, q, l.kind, layers[k]);
+  });
   return { dtick, count, layers: next };
 }
 
@@ -178,9 +195,9 @@ function sfDecodeRecording(bytes) {
   const counts = new Uint32Array(sampleCount);
   const robots = new Float32Array(sampleCount * stride);
   const checkpoints = [];
-  let layers = sfEmptyLayers(), tick = 0;
+  let layers = sfEmptyLayers(scene), tick = 0;
   for (let i = 0; i < sampleCount; i++) {
-    const s = sfReadSample(r, q, layers, robots, i * stride, (i - 1) * stride);
+    const s = sfReadSample(r, q, scene, layers, robots, i * stride, (i - 1) * stride);
     tick += s.dtick;
     ticks[i] = tick;
     counts[i] = s.count;
@@ -190,7 +207,7 @@ function sfDecodeRecording(bytes) {
   if (r.o !== bytes.length) throw new Error(`recording has ${bytes.length - r.o} unexpected trailing bytes`);
   let cache = null;  // last layersAt() result: forward playback decodes one sample per step
   function layersAt(i) {
-    if (sampleCount === 0) return sfEmptyLayers();
+    if (sampleCount === 0) return sfEmptyLayers(scene);
     i = Math.max(0, Math.min(sampleCount - 1, i));
     if (!cache || cache.index > i || Math.floor(i / SF_CHECKPOINT_EVERY) > Math.floor(cache.index / SF_CHECKPOINT_EVERY)) {
       const c = checkpoints[Math.floor(i / SF_CHECKPOINT_EVERY)];
@@ -198,7 +215,7 @@ function sfDecodeRecording(bytes) {
     }
     const rr = new SfReader(bytes, cache.offset);
     while (cache.index < i) {
-      cache.layers = sfReadSample(rr, q, cache.layers, null, 0, -1).layers;
+      cache.layers = sfReadSample(rr, q, scene, cache.layers, null, 0, -1).layers;
       cache.index++;
     }
     cache.offset = rr.o;

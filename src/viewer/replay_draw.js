@@ -1,5 +1,6 @@
 // The arena picture on a 2-D canvas. Mirrors frame_renderer.cpp (cairo) step by step:
-// same layer order, colours and sizes (both read viewer/style.h; this file via JSON).
+// same layer order, colours and sizes (both read viewer/style.h, this file via JSON; an
+// algorithm's layers bring their colours in the recording's header).
 "use strict";
 
 function sfMakeView(scene, sizePx) {
@@ -45,17 +46,16 @@ function sfDrawFloor(ctx, v, f, st) {
   ctx.fillRect(v.sx(-half), v.sy(half), 2 * half * v.scale, 2 * half * v.scale);
 }
 
-function sfDrawHeatmap(ctx, v, f, st) {
-  const g = f.layers.grid;
-  if (!f.show.heatmap || g.cols === 0) return;
+function sfDrawHeatmap(ctx, v, spec, g, st) {
+  if (g.cols === 0) return;
   let max = 0;
-  for (const n of g.visits) max = Math.max(max, n);
+  for (const n of g.counts) max = Math.max(max, n);
   if (max <= 0) return;
   for (let r = 0; r < g.rows; r++) {
     for (let c = 0; c < g.cols; c++) {
-      const n = g.visits[r * g.cols + c];
+      const n = g.counts[r * g.cols + c];
       if (n <= 0) continue;
-      ctx.fillStyle = sfRgba(st.colors.heat, st.sizes.heat_max_alpha * n / max);
+      ctx.fillStyle = sfRgba(spec.color, st.sizes.heat_max_alpha * n / max);
       const x = g.ox + c * g.cell, y = g.oy + (r + 1) * g.cell;
       ctx.fillRect(v.sx(x), v.sy(y), g.cell * v.scale, g.cell * v.scale);
     }
@@ -108,30 +108,28 @@ function sfDrawResources(ctx, v, f, st) {
   });
 }
 
-function sfDrawPheromones(ctx, v, f, st) {
-  if (!f.show.pheromones) return;
+function sfDrawWaypoints(ctx, v, spec, points, st) {
   const r = Math.max(1.5 * st.sizes.point_radius_m * v.scale, st.sizes.min_point_px + 1);
-  for (const [x, y, w] of f.layers.pheromones) {
-    const alpha = Math.max(st.sizes.min_pheromone_alpha, w);
-    ctx.strokeStyle = sfRgba(st.colors.pheromone, 0.5 * alpha);
+  for (const [x, y, w] of points) {
+    const alpha = Math.max(st.sizes.min_waypoint_alpha, w);
+    ctx.strokeStyle = sfRgba(spec.color, 0.5 * alpha);
     ctx.lineWidth = 1;
     ctx.beginPath();
     ctx.moveTo(v.sx(0), v.sy(0));
     ctx.lineTo(v.sx(x), v.sy(y));
     ctx.stroke();
     sfDot(ctx, v, x, y, r);
-    ctx.fillStyle = sfRgba(st.colors.pheromone, alpha);
+    ctx.fillStyle = sfRgba(spec.color, alpha);
     ctx.fill();
   }
 }
 
-function sfDrawClusters(ctx, v, f, st) {
-  if (!f.show.clusters) return;
-  const C = st.colors.cluster, font = Math.max(10, Math.round(v.size * 0.018));
+function sfDrawCircles(ctx, v, spec, circles, st) {
+  const C = spec.color, font = Math.max(10, Math.round(v.size * 0.018));
   ctx.font = `${font}px sans-serif`;
-  for (const c of f.layers.clusters) {
+  for (const c of circles) {
     sfDot(ctx, v, c.cx, c.cy, Math.max(c.radius * v.scale, 1));
-    ctx.fillStyle = sfRgba(C, st.sizes.cluster_fill_alpha);
+    ctx.fillStyle = sfRgba(C, st.sizes.circle_fill_alpha);
     ctx.fill();
     ctx.strokeStyle = C;
     ctx.lineWidth = 1.5;
@@ -142,20 +140,33 @@ function sfDrawClusters(ctx, v, f, st) {
     ctx.moveTo(px, py - arm); ctx.lineTo(px, py + arm);
     ctx.stroke();
     ctx.fillStyle = C;
-    ctx.fillText(String(c.visits), px + arm + 2, py - arm - 2);
+    ctx.fillText(String(c.count), px + arm + 2, py - arm - 2);
   }
 }
 
-function sfDrawPoints(ctx, v, points, fill, edge, st) {
+function sfDrawPoints(ctx, v, spec, points, st) {
   const r = Math.max(st.sizes.point_radius_m * v.scale, st.sizes.min_point_px);
-  ctx.fillStyle = fill;
-  ctx.strokeStyle = edge;
+  ctx.fillStyle = spec.color;
+  ctx.strokeStyle = spec.edge_color;
   ctx.lineWidth = 0.8;
   for (const p of points) {
     sfDot(ctx, v, p[0], p[1], r);
     ctx.fill();
-    if (edge) ctx.stroke();
+    if (spec.edge_color) ctx.stroke();
   }
+}
+
+// The algorithm's layers: heat maps (under = true, over the floor) or the others (over the
+// resources), each in the order the algorithm lists them.
+function sfDrawLayers(ctx, v, f, st, under) {
+  f.scene.layers.forEach((spec, k) => {
+    if ((spec.kind === "heatmap") !== under || f.show[spec.key] === false) return;
+    const layer = f.layers[k];
+    if (spec.kind === "heatmap") sfDrawHeatmap(ctx, v, spec, layer, st);
+    else if (spec.kind === "waypoints") sfDrawWaypoints(ctx, v, spec, layer, st);
+    else if (spec.kind === "circles") sfDrawCircles(ctx, v, spec, layer, st);
+    else sfDrawPoints(ctx, v, spec, layer, st);
+  });
 }
 
 function sfDrawRobots(ctx, v, f, st) {
@@ -222,19 +233,11 @@ function sfDrawLabels(ctx, v, f, st) {
 function sfDrawScene(ctx, sizePx, f, st) {
   const v = sfMakeView(f.scene, sizePx);
   sfDrawFloor(ctx, v, f, st);
-  sfDrawHeatmap(ctx, v, f, st);
+  sfDrawLayers(ctx, v, f, st, true);
   sfDrawArena(ctx, v, f, st);
   sfDrawTrails(ctx, v, f, st);
   sfDrawResources(ctx, v, f, st);
-  sfDrawPheromones(ctx, v, f, st);
-  sfDrawClusters(ctx, v, f, st);
-  if (f.show.members) {
-    for (const c of f.layers.clusters) sfDrawPoints(ctx, v, c.members, st.colors.member, null, st);
-  }
-  if (f.show.singletons) {
-    sfDrawPoints(ctx, v, f.layers.singletons, st.colors.repulsive, st.colors.repulsive_edge, st);
-  }
-  if (f.show.repulsive) sfDrawPoints(ctx, v, f.layers.repulsive, st.colors.repulsive, null, st);
+  sfDrawLayers(ctx, v, f, st, false);
   sfDrawRobots(ctx, v, f, st);
   sfDrawTarget(ctx, v, f, st);
   sfDrawLabels(ctx, v, f, st);

@@ -24,7 +24,16 @@ function sfShowError(e) {
   const total = scene.resources.length;
   const trailSamples = Math.max(1, Math.round(style.sizes.trail_s * tps / Math.max(1, scene.sample_every_ticks)));
   const view = { tick: 0, playing: false, speed: 8, selected: -1, show: {}, lastNow: null };
-  for (const l of style.layers) view.show[l.key] = l.on;
+  // Toggles in drawing order: the viewer's layers with the recording's between them.
+  const builtin = (key) => style.layers.find((l) => l.key === key);
+  const swatchOf = (l) => (l.swatch ? style.colors[l.swatch] : style.states[0]);
+  const ownLayer = (l) => ({ key: l.key, label: l.label, color: l.edge_color || l.color });
+  const toggles = [builtin("arena"),
+    ...scene.layers.filter((l) => l.kind === "heatmap").map(ownLayer),
+    builtin("trails"), builtin("resources"),
+    ...scene.layers.filter((l) => l.kind !== "heatmap").map(ownLayer),
+    builtin("robots"), builtin("target")];
+  for (const l of toggles) view.show[l.key] = true;
 
   const deliveries = rec.events.filter((e) => e.kind === "delivery").map((e) => e.tick);
   const pickups = rec.events.filter((e) => e.kind === "pickup").map((e) => e.tick);
@@ -177,10 +186,7 @@ function sfShowError(e) {
   }
 
   function buildLayerToggles() {
-    const swatch = { arena: "nest_fill", heatmap: "heat", resources: "resource", pheromones: "pheromone",
-                     clusters: "cluster", members: "member", singletons: "repulsive_edge",
-                     repulsive: "repulsive", target: "target" };
-    for (const l of style.layers) {
+    for (const l of toggles) {
       const label = document.createElement("label");
       label.className = "layer";
       const box = document.createElement("input");
@@ -190,7 +196,7 @@ function sfShowError(e) {
       box.addEventListener("change", () => { view.show[l.key] = box.checked; render(); });
       const dot = document.createElement("span");
       dot.className = "swatch";
-      dot.style.background = swatch[l.key] ? style.colors[swatch[l.key]] : style.states[0];
+      dot.style.background = l.color || swatchOf(l);
       label.append(box, dot, document.createTextNode(l.label));
       $("layers").append(label);
     }
@@ -241,8 +247,9 @@ function sfShowError(e) {
                     sample: lastFrame ? lastFrame.index : 0, samples: rec.sampleCount,
                     delivered: lastFrame ? lastFrame.delivered : 0, total, playing: view.playing,
                     speed: view.speed, selected: view.selected, show: Object.assign({}, view.show),
-                    clusters: lastFrame ? lastFrame.layers.clusters.length : 0,
-                    repulsive: lastFrame ? lastFrame.layers.repulsive.length : 0 }),
+                    // entries per algorithm layer (points, circles or grid cells), by key
+                    layers: Object.fromEntries(scene.layers.map((l, k) => [l.key,
+                      lastFrame ? (l.kind === "heatmap" ? lastFrame.layers[k].counts.length : lastFrame.layers[k].length) : 0])) }),
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     seek: (time_s) => seekTick(time_s * tps),

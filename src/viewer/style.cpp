@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "viewer/time_spec.h"
@@ -18,26 +19,27 @@ int hex_digit(char c) {
 
 }  // namespace
 
-LayerSet default_layers() {
-  LayerSet layers{};
-  for (std::size_t i = 0; i < kLayers.size(); ++i) layers[i] = kLayers[i].on_by_default;
-  return layers;
+bool HiddenLayers::shown(std::string_view key) const {
+  for (const std::string& hidden : keys_)
+    if (hidden == key) return false;
+  return true;
 }
 
-void hide_layers(LayerSet& layers, std::string_view list) {
+void HiddenLayers::hide(std::string_view list, std::span<const std::string_view> known) {
+  std::vector<std::string_view> valid;
+  for (const BuiltinLayer& l : kBuiltinLayers) valid.push_back(l.key);
+  for (const std::string_view key : known)
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) valid.push_back(key);
   while (!list.empty()) {
     const std::size_t comma = list.find(',');
     const std::string_view key = list.substr(0, comma);
-    bool found = false;
-    for (std::size_t i = 0; i < kLayers.size(); ++i) {
-      if (kLayers[i].key == key) layers[i] = false, found = true;
-    }
-    if (!found) {
-      std::string valid;
-      for (const LayerInfo& l : kLayers) valid += (valid.empty() ? "" : ", ") + std::string(l.key);
+    if (std::find(valid.begin(), valid.end(), key) == valid.end()) {
+      std::string names;
+      for (const std::string_view v : valid) names += (names.empty() ? "" : ", ") + std::string(v);
       throw std::invalid_argument(
-          fmt::format("unknown layer '{}' (layers: {})", printable_input(key), valid));
+          fmt::format("unknown layer '{}' (layers: {})", printable_input(key), names));
     }
+    keys_.emplace_back(key);
     if (comma == std::string_view::npos) break;
     list.remove_prefix(comma + 1);
   }
@@ -63,18 +65,18 @@ std::string style_json() {
   }
   for (std::string_view s : kStateColors)
     states += fmt::format("{}\"{}\"", states.empty() ? "" : ",", s);
-  for (const LayerInfo& l : kLayers) {
-    layers += fmt::format("{}{{\"key\":\"{}\",\"label\":\"{}\",\"on\":{}}}",
-                          layers.empty() ? "" : ",", l.key, l.label, l.on_by_default);
+  for (const BuiltinLayer& l : kBuiltinLayers) {
+    layers += fmt::format("{}{{\"key\":\"{}\",\"label\":\"{}\",\"swatch\":\"{}\"}}",
+                          layers.empty() ? "" : ",", l.key, l.label, l.swatch);
   }
   return fmt::format(
       "{{\"colors\":{{{}}},\"states\":[{}],\"layers\":[{}],\"sizes\":{{\"resource_radius_m\":{},"
       "\"point_radius_m\":{},\"min_point_px\":{},\"min_robot_px\":{},\"trail_s\":{},"
-      "\"cluster_fill_alpha\":{},\"heat_max_alpha\":{},\"trail_alpha\":{},\"min_pheromone_alpha\":{"
+      "\"circle_fill_alpha\":{},\"heat_max_alpha\":{},\"trail_alpha\":{},\"min_waypoint_alpha\":{"
       "}}}}}",
       colors, states, layers, kResourceDrawRadius_m, kPointDrawRadius_m, kMinPointRadius_px,
-      kMinRobotRadius_px, kTrailLength_s, kClusterFillAlpha, kHeatMaxAlpha, kTrailAlpha,
-      kMinPheromoneAlpha);
+      kMinRobotRadius_px, kTrailLength_s, kCircleFillAlpha, kHeatMaxAlpha, kTrailAlpha,
+      kMinWaypointAlpha);
 }
 
 }  // namespace sf

@@ -1,11 +1,15 @@
 #pragma once
 // The picture's look, shared by the HTML player (passed to it as JSON) and the cairo frame
-// renderer, so both draw the same layers with the same colours and sizes. Colours follow
-// the ARPC paper's Fig. 2: repulsive pheromones yellow, clusters magenta, their points green.
+// renderer, so both draw the same layers with the same colours and sizes. The viewer's own
+// layers are listed here; an algorithm's layers (core/layers.h) bring their own colours and
+// are drawn by kind: heat maps over the floor, the others over the resources, in the order
+// the algorithm lists them.
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sf {
 
@@ -14,7 +18,7 @@ struct NamedColor {
   std::string_view hex;  ///< "#rrggbb"
 };
 
-inline constexpr std::array<NamedColor, 16> kViewerColors = {{
+inline constexpr std::array<NamedColor, 10> kViewerColors = {{
     {"backdrop", "#ffffff"},  // outside the arena
     {"floor", "#f4f4ee"},     // arena floor
     {"arena_edge", "#3a3a3a"},
@@ -22,14 +26,8 @@ inline constexpr std::array<NamedColor, 16> kViewerColors = {{
     {"nest_edge", "#777777"},
     {"resource", "#1e1e1e"},   // still on the floor
     {"collected", "#a8a8a8"},  // delivered: hollow ring at its original place
-    {"pheromone", "#1f6fd1"},  // CPFA waypoint; alpha = weight
-    {"repulsive", "#f2c200"},  // ARPC repulsive pheromone (yellow)
-    {"repulsive_edge", "#8c7000"},
-    {"cluster", "#d61ad6"},  // ARPC cluster (magenta)
-    {"member", "#1d9a36"},   // points that formed a cluster (green)
-    {"heat", "#ff7f0e"},     // GPFA visit counts; alpha = visits / max
-    {"target", "#d62728"},   // selected robot's target
-    {"carry", "#000000"},    // mark on a robot that carries a resource
+    {"target", "#d62728"},     // selected robot's target
+    {"carry", "#000000"},      // mark on a robot that carries a resource
     {"text", "#1e1e1e"},
 }};
 
@@ -40,56 +38,42 @@ inline constexpr std::array<std::string_view, 10> kStateColors = {
 
 /// Sizes: world sizes in metres, drawn no smaller than the pixel minimum.
 inline constexpr double kResourceDrawRadius_m = 0.05;  ///< CPFA FoodRadius
-inline constexpr double kPointDrawRadius_m = 0.035;    ///< pheromone / cluster member dots
+inline constexpr double kPointDrawRadius_m = 0.035;    ///< layer points (waypoints 1.5 x)
 inline constexpr double kMinPointRadius_px = 1.6;
 inline constexpr double kMinRobotRadius_px = 3.0;
 inline constexpr double kTrailLength_s = 10.0;
-inline constexpr double kClusterFillAlpha = 0.12;
-inline constexpr double kHeatMaxAlpha = 0.55;
+inline constexpr double kCircleFillAlpha = 0.12;  ///< kCircles layers
+inline constexpr double kHeatMaxAlpha = 0.55;     ///< kHeatmap layers, at the largest count
 inline constexpr double kTrailAlpha = 0.55;
-inline constexpr double kMinPheromoneAlpha = 0.15;
+inline constexpr double kMinWaypointAlpha = 0.15;  ///< kWaypoints layers, at weight 0
 
-/// Toggleable layers in drawing order (bottom first).
-enum class Layer {
-  kArena,
-  kHeatmap,
-  kTrails,
-  kResources,
-  kPheromones,
-  kClusters,
-  kMembers,
-  kSingletons,
-  kRepulsive,
-  kRobots,
-  kTarget
-};
-struct LayerInfo {
+/// The viewer's own layers, with the colour key of their swatch (empty: the first state
+/// colour). Drawn: arena, [heat maps], trails, resources, [the other layers], robots, target.
+struct BuiltinLayer {
   std::string_view key;
   std::string_view label;
-  bool on_by_default;
+  std::string_view swatch;
 };
-inline constexpr std::array<LayerInfo, 11> kLayers = {{
-    {"arena", "Arena and nest", true},
-    {"heatmap", "GPFA visit heat map", true},
-    {"trails", "Trails", true},
-    {"resources", "Resources", true},
-    {"pheromones", "CPFA pheromones", true},
-    {"clusters", "ARPC clusters", true},
-    {"members", "Cluster points", true},
-    {"singletons", "Unclustered reported points", true},
-    {"repulsive", "Repulsive pheromones", true},
-    {"robots", "Robots", true},
-    {"target", "Selected robot's target", true},
+inline constexpr std::array<BuiltinLayer, 5> kBuiltinLayers = {{
+    {"arena", "Arena and nest", "nest_fill"},
+    {"trails", "Trails", ""},
+    {"resources", "Resources", "resource"},
+    {"robots", "Robots", ""},
+    {"target", "Selected robot's target", "target"},
 }};
-using LayerSet = std::array<bool, kLayers.size()>;
 
-LayerSet default_layers();
-inline bool shown(const LayerSet& layers, Layer layer) {
-  return layers[static_cast<std::size_t>(layer)];
-}
-/// Turns off each layer named in a comma list ("trails,heatmap"); throws
-/// std::invalid_argument naming the unknown key and the valid ones.
-void hide_layers(LayerSet& layers, std::string_view comma_list);
+/// Layers left out of a picture, by key (built-in or an algorithm's); all shown by default.
+class HiddenLayers {
+ public:
+  bool shown(std::string_view key) const;
+  /// Hides each layer of a comma list ("trails,heatmap"). `known` are the keys an
+  /// algorithm may add to the built-in ones; throws std::invalid_argument naming an unknown
+  /// key and the valid ones.
+  void hide(std::string_view comma_list, std::span<const std::string_view> known);
+
+ private:
+  std::vector<std::string> keys_;
+};
 
 /// Colour by key (throws std::out_of_range for an unknown key).
 std::string_view color_hex(std::string_view key);

@@ -8,14 +8,18 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/rng.h"
 #include "core/vec2.h"
-#include "sim/sim_config.h"  // Placement (TODO(lead): move the enum into world/)
 #include "world/world_params.h"
 
 namespace sf {
+
+/// Where the robots start (swarm.placement).
+enum class Placement { kPaperGrid, kNest, kRandom };
+inline constexpr std::array<std::string_view, 3> kPlacementNames = {"paper-grid", "nest", "random"};
 
 /// Paper grid: group centres in robot-id order (ARPC XML: NW, NE, SW, SE groups), m.
 inline constexpr std::array<Vec2, 4> kPaperGridCentres = {Vec2{-1.0, 0.5}, Vec2{1.0, 0.5},

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-SCHEMA_VERSION = "1"
+SCHEMA_VERSION = "2"
 CONFIG_COLUMNS = {  # the configuration keys the fixture stores, with their SQL types
     "swarm.algorithm": "TEXT", "arpc.variant": "TEXT", "swarm.robots": "INTEGER",
     "arena.size_m": "REAL", "resources.count": "INTEGER", "resources.distribution": "TEXT",
@@ -46,13 +46,20 @@ CREATE TABLE pickups (run_id INTEGER NOT NULL, idx INTEGER NOT NULL, time_s REAL
   PRIMARY KEY (run_id, idx));
 CREATE TABLE deliveries (run_id INTEGER NOT NULL, idx INTEGER NOT NULL, time_s REAL NOT NULL,
   PRIMARY KEY (run_id, idx));
+CREATE TABLE timeseries (run_id INTEGER NOT NULL, time_s REAL NOT NULL,
+  picked_up INTEGER NOT NULL, collected INTEGER NOT NULL, carrying INTEGER NOT NULL,
+  pheromones INTEGER NOT NULL, clusters INTEGER NOT NULL, repulsive_points INTEGER NOT NULL,
+  cells_visited INTEGER NOT NULL, robots_searching INTEGER, robots_returning INTEGER,
+  PRIMARY KEY (run_id, time_s)) WITHOUT ROWID;
 """
+TIMESERIES_EVERY_S = 50.0  # the fixture's sampling interval (the simulator's default is 10 s)
 
 # Synthetic model: seconds per resource scale by algorithm and distribution.
 ALGORITHM_SCALE = {"cpfa": 1.5, "gpfa": 1.0, "arpc": 0.85, "ddsa": 1.1}
 DISTRIBUTION_SCALE = {"random": 1.0, "clustered": 0.75, "powerlaw": 0.9}
 VARIANT_SCALE = {"paper": 1.0, "authors-code": 1.1}
 BASE_SECONDS_PER_RESOURCE = 4.0
+ROBOTS_REFERENCE = 16  # more robots, proportionally faster pickups
 
 
 def synthetic_pickup_times(config, replicate, seed):
@@ -65,7 +72,8 @@ def synthetic_pickup_times(config, replicate, seed):
     layout = math.exp(0.15 * np.random.default_rng(seed).standard_normal())
     scale = (BASE_SECONDS_PER_RESOURCE * (config["arena.size_m"] / 14.0) ** 2 * layout
              * ALGORITHM_SCALE.get(config["swarm.algorithm"], 1.0)
-             * DISTRIBUTION_SCALE.get(config["resources.distribution"], 1.0))
+             * DISTRIBUTION_SCALE.get(config["resources.distribution"], 1.0)
+             * ROBOTS_REFERENCE / float(config["swarm.robots"]))
     if config["swarm.algorithm"] == "arpc":
         scale *= VARIANT_SCALE.get(config["arpc.variant"], 1.0)
     variant = config["arpc.variant"] if config["swarm.algorithm"] == "arpc" else ""
@@ -105,6 +113,8 @@ def default_specs():
                                "arpc.variant": ["paper", "authors-code"]}, 6),
         SweepSpec("single", {"resources.distribution": ["clustered", "random"]}, 5,
                   base={"swarm.algorithm": "arpc"}),
+        SweepSpec("robots", {"swarm.robots": [4, 8, 16, 32], "swarm.algorithm": ["cpfa", "arpc"]},
+                  5, base={"run.max_time_s": 8000.0}),
     ]
 
 
@@ -157,6 +167,15 @@ def _insert_sweep(db, sweep_id, spec, first_run_id):
     return run_id
 
 
+def synthetic_extras(config, replicate, picked):
+    """Telemetry as the simulator stores it in runs.extras: shared keys and per-algorithm ones."""
+    extras = {"pheromones_laid": float(len(picked) // 2), "give_ups": float(replicate % 3),
+              "carry_mean_s": 20.0 + replicate}
+    if config["swarm.algorithm"] == "arpc":
+        extras["arpc_clusters"] = float(5 + replicate)
+    return extras
+
+
 def _insert_run(db, run_id, sweep_id, cell_index, replicate, config, model):
     seed = config["run.seed"]
     row, picked, delivered = _run_row(config, model(config, replicate, seed), seed)
@@ -165,7 +184,8 @@ def _insert_run(db, run_id, sweep_id, cell_index, replicate, config, model):
                "config_hash", "wall_s", "extras"] + list(row) + list(CONFIG_COLUMNS)
     values = [run_id, sweep_id, run_index, cell_index, replicate, seed,
               hashlib.sha256(json.dumps(config, sort_keys=True).encode()).hexdigest()[:16],
-              0.01, "{}"] + list(row.values()) + [config[k] for k in CONFIG_COLUMNS]
+              0.01, json.dumps(synthetic_extras(config, replicate, picked))] + list(row.values()) \
+        + [config[k] for k in CONFIG_COLUMNS]
     quoted = ", ".join(f'"{c}"' for c in columns)
     db.execute(f"INSERT INTO runs ({quoted}) VALUES ({', '.join('?' * len(values))})", values)
     n = int(config["resources.count"])
@@ -176,6 +196,15 @@ def _insert_run(db, run_id, sweep_id, cell_index, replicate, config, model):
                    [(run_id, i, float(t)) for i, t in enumerate(picked)])
     db.executemany("INSERT INTO deliveries VALUES (?,?,?)",
                    [(run_id, i, float(t)) for i, t in enumerate(delivered)])
+    end = float(row["sim_time_s"])
+    times = list(np.arange(0.0, end, TIMESERIES_EVERY_S)) + [end]
+    robots = int(config["swarm.robots"])
+    samples = []
+    for t in times:
+        got, found = int(np.sum(delivered <= t)), int(np.sum(picked <= t))
+        samples.append((run_id, float(t), found, got, found - got, 0, 0, 0, 0,
+                        robots - (found - got), found - got))
+    db.executemany("INSERT OR IGNORE INTO timeseries VALUES (?,?,?,?,?,?,?,?,?,?,?)", samples)
 
 
 def build_fixture_store(path, specs=None):

@@ -62,7 +62,8 @@ class AxesAndMeasureTest(unittest.TestCase):
     def test_facet_names(self):
         facet = {"resources.distribution": "random", "arena.size_m": 14.0}
         self.assertEqual(model.facet_slug(facet), "distribution-random_size_m-14")
-        self.assertEqual(model.facet_title({}), "all runs")
+        self.assertEqual(model.facet_title({}), "All runs")
+        self.assertEqual(model.facet_title(facet), "Random distribution, 14 × 14 m arena")
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 
 import itertools
 import math
+import os
 import unittest
 
 import support  # noqa: F401  (import path)
@@ -54,7 +55,7 @@ class TTestTest(unittest.TestCase):
 
 class RankTestsTest(unittest.TestCase):
     def test_mann_whitney_u_and_exact_p_by_enumeration(self):
-        a, b = [1.5, 4.0, 7.0], [2.0, 3.0, 5.0, 6.0]  # no ties: scipy uses the exact test
+        a, b = [1.5, 4.0, 7.0], [2.0, 3.0, 5.0, 6.0]  # U at the centre: p = 1, exact or not
         u = sum(1.0 if x > y else 0.5 if x == y else 0.0 for x in a for y in b)
         pooled = sorted(a + b)
         rank = {v: i + 1 for i, v in enumerate(pooled)}
@@ -67,6 +68,21 @@ class RankTestsTest(unittest.TestCase):
         got_u, got_p = stats.mann_whitney(a, b)
         self.assertEqual(got_u, u)
         self.assertAlmostEqual(got_p, p, places=12)
+
+    def test_mann_whitney_agrees_with_scipy_and_the_cpp_test(self):
+        """The cases C++'s sf::mann_whitney_u is held to (mann_whitney_scipy_test.cpp)."""
+        with open(os.path.join(support.REPO, "tests", "data", "mann_whitney_cases.txt"),
+                  encoding="utf-8") as handle:
+            lines = [line.split() for line in handle if line.strip() and line[0] != "#"]
+        self.assertGreaterEqual(len(lines), 24)
+        for a, b, up in zip(lines[0::3], lines[1::3], lines[2::3]):
+            self.assertEqual((a[0], b[0], up[0]), ("a", "b", "u"))
+            a, b = [float(x) for x in a[1:]], [float(x) for x in b[1:]]
+            u, p = stats.mann_whitney(a, b)
+            self.assertEqual(u, float(up[1]))
+            self.assertAlmostEqual(p, float(up[2]), delta=1e-12 + 1e-9 * float(up[2]))
+            self.assertEqual(p, sps.mannwhitneyu(a, b, method="asymptotic").pvalue
+                             if np.ptp(a + b) else 1.0)
 
     def test_wilcoxon_exact_p_by_enumerating_signs(self):
         x = [10.0, 12.5, 9.0, 14.0, 11.0, 13.0]

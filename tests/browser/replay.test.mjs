@@ -4,14 +4,10 @@
 // Checks: loads without console errors or network requests; Play advances the time counter;
 // toggling a layer changes the canvas pixels; scrubbing to the end shows every resource
 // delivered; clicking a robot selects it. Exit status 0 = pass.
-import { chromium } from "playwright-core";
-import { mkdtempSync, rmSync, mkdirSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { mkdirSync } from "node:fs";
 import { join, resolve } from "node:path";
 import { pathToFileURL } from "node:url";
-
-const CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync"];
+import { check, inChromium, watch } from "./harness.mjs";
 
 function parseArgs(argv) {
   const opts = { page: null, allDelivered: false, screenshots: null, at: [] };
@@ -23,12 +19,6 @@ function parseArgs(argv) {
   }
   if (!opts.page) throw new Error("usage: replay.test.mjs PAGE.html [--all-delivered] [--screenshots DIR --at s,s]");
   return opts;
-}
-
-const failures = [];
-function check(ok, what) {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
-  if (!ok) failures.push(what);
 }
 
 const canvasPixels = (page) => page.evaluate(() => document.getElementById("view").toDataURL("image/png"));
@@ -49,8 +39,8 @@ async function testLayerToggle(page) {
   const s = await viewerState(page);
   await page.evaluate((t) => window.sfViewer.seek(t), s.end_s / 2);
   for (const key of ["robots", "resources", "clusters", "repulsive"]) {
-    if (key === "clusters" && (await viewerState(page)).clusters === 0) continue;
-    if (key === "repulsive" && (await viewerState(page)).repulsive === 0) continue;
+    const builtin = key === "robots" || key === "resources";
+    if (!builtin && !(await viewerState(page)).layers[key]) continue;  // absent or empty now
     const on = await canvasPixels(page);
     await page.click(`#layer-${key}`);
     const off = await canvasPixels(page);
@@ -115,17 +105,9 @@ async function screenshots(page, dir, times) {
 
 async function main() {
   const opts = parseArgs(process.argv.slice(2));
-  const profile = mkdtempSync(join(tmpdir(), "sf-chromium-"));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: "/usr/bin/chromium", headless: true, args: CHROMIUM_ARGS,
-    viewport: { width: 1200, height: 800 },
-  });
-  try {
+  await inChromium({ width: 1200, height: 800 }, async (context) => {
     const page = await context.newPage();
-    const errors = [], requests = [];
-    page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
-    page.on("pageerror", (e) => errors.push(String(e)));
-    page.on("request", (r) => { if (!/^(file|data):/.test(r.url())) requests.push(r.url()); });
+    const { errors, requests } = watch(page);
     await page.goto(pathToFileURL(resolve(opts.page)).href);
     try {
       await page.waitForFunction(() => window.sfViewer && window.sfViewer.ready, null, { timeout: 30000 });
@@ -144,15 +126,7 @@ async function main() {
     await testSelect(page);
     if (opts.screenshots) await screenshots(page, opts.screenshots, opts.at);
     check(errors.length === 0, `still no console errors${errors.length ? ": " + errors.join(" | ") : ""}`);
-  } finally {
-    await context.close();
-    rmSync(profile, { recursive: true, force: true });
-  }
-  if (failures.length) {
-    console.log(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log("all browser checks passed");
+  }, "all browser checks passed");
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

@@ -5,6 +5,25 @@
 
 fail() { echo "FAIL: $*"; exit 1; }
 
+# write_tiny_sweep FILE: a sweep of 2 cells x 3 replicates of 4 robots for 100 s ("tiny").
+write_tiny_sweep() {
+  cat > "$1" <<'TOML'
+[swarm]
+robots = 4
+[arena]
+size_m = 4
+[run]
+max_time_s = 100
+[sweep]
+name = "tiny"
+seed = 3
+replicates = 3
+[sweep.axes]
+"resources.count" = [3, 5]
+"swarm.algorithm" = ["cpfa"]
+TOML
+}
+
 # query DB SQL: the first column of the first row.
 query() {
   /usr/bin/python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])" "$1" "$2"
@@ -65,4 +84,15 @@ wait_stored() {
     sleep 0.02
   done
   fail "$1: never reached $3 stored runs"
+}
+
+# need_browser ROOT: node and Debian's /usr/bin/chromium, and playwright-core in ROOT's
+# node_modules (installed with npm ci when missing); the browser tests' setup.
+need_browser() {
+  command -v node >/dev/null || fail "node is required (Debian package nodejs)"
+  [ -x /usr/bin/chromium ] || fail "/usr/bin/chromium is required (Debian package chromium)"
+  if [ ! -f "$1/node_modules/playwright-core/package.json" ]; then
+    echo "installing playwright-core (npm ci) into $1/node_modules"
+    (cd "$1" && npm ci --no-audit --no-fund --loglevel=error) || fail "npm ci failed"
+  fi
 }

@@ -7,6 +7,8 @@
 set -euo pipefail
 source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$1
+# A build without the MPI runner (SF_MPI=AUTO without Open MPI) skips; make test requires it.
+"$bin" --version | grep -q ', MPI)$' || { echo "SKIP: $bin was built without MPI"; exit 77; }
 command -v mpirun > /dev/null || { echo "FAIL: mpirun not found (Debian: openmpi-bin)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -10,21 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-cat > tiny.toml <<'TOML'
-[swarm]
-robots = 4
-[arena]
-size_m = 4
-[run]
-max_time_s = 100
-[sweep]
-name = "tiny"
-seed = 3
-replicates = 3
-[sweep.axes]
-"resources.count" = [3, 5]
-"swarm.algorithm" = ["cpfa"]
-TOML
+write_tiny_sweep tiny.toml
 
 # expect_bad WHAT PATTERN ARGS...: exit 2, a single stderr line matching PATTERN, no store.
 expect_bad() {
@@ -91,6 +77,11 @@ with open("csv/sweeps.csv", newline="") as f:
     sweeps = list(csv.DictReader(f))
 assert sweeps[0]["file_text"] == open("tiny.toml").read()
 PY
+# The store is `--db STORE` for export (and report) too, as for sweep; not both spellings.
+"$bin" export --db s.sqlite --csv csv2 > export2.log
+cmp csv/runs.csv csv2/runs.csv || fail "export --db differs from export STORE"
+expect_bad "export store twice" "--db" export s.sqlite --db s.sqlite --csv bad.sqlite
+"$bin" report --help | grep -q -- "--db" || fail "report --help lacks --db"
 expect_bad "export missing" "missing.sqlite" export missing.sqlite --csv bad.sqlite
 expect_bad "export text" "notes.txt: not an SQLite database" export notes.txt --csv bad.sqlite
 

@@ -5,17 +5,11 @@
 # into the repo's node_modules when missing.
 # Usage: viewer_browser.sh SWARMFORAGE_BINARY REPO_ROOT   (SF_SCREENSHOTS=DIR keeps screenshots)
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/common.bash"
 bin=$(realpath "$1")
 root=$(realpath "$2")
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-command -v node >/dev/null || fail "node is required (Debian package nodejs)"
-[ -x /usr/bin/chromium ] || fail "/usr/bin/chromium is required (Debian package chromium)"
+need_browser "$root"
 cd "$root"
-if [ ! -f node_modules/playwright-core/package.json ]; then
-  echo "installing playwright-core (npm ci) into $root/node_modules"
-  npm ci --no-audit --no-fund --loglevel=error || fail "npm ci failed"
-fi
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -7,7 +7,10 @@
 
 #include <vector>
 
+#include "controllers/arpc/arpc_controller.h"
 #include "core/rng.h"
+#include "from_config.h"
+#include "sim/sim_config.h"
 
 namespace sf {
 namespace {
@@ -16,7 +19,7 @@ SimConfig config_for(ArpcVariant variant, std::int64_t seed = 1) {
   SimConfig c;
   c.swarm.robots = 4;
   c.run.seed = seed;
-  c.arpc.variant = variant;
+  c.params<ArpcParams>().variant = variant;
   return c;
 }
 
@@ -50,7 +53,7 @@ std::vector<Vec2> covering_grid() {
 }
 
 TEST(ArpcNest, MapUpdatesOnlyOnUpdatePeriodTicks) {
-  ArpcNest nest(config_for(ArpcVariant::kPaper));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kPaper));
   report(nest, {{1, 1}, {1.5, 1}});
   for (std::int64_t tick = 1; tick < 80; ++tick) nest.post_step({tick, tick / 16.0, 16});
   EXPECT_TRUE(nest.map().clusters().empty());
@@ -63,7 +66,7 @@ TEST(ArpcNest, MapUpdatesOnlyOnUpdatePeriodTicks) {
 
 TEST(ArpcNest, CandidateSelectionNeverReturnsAPointInsideACluster) {
   for (std::int64_t seed = 1; seed <= 20; ++seed) {
-    ArpcNest nest(config_for(ArpcVariant::kPaper, seed));
+    ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kPaper, seed));
     fill_map(nest, static_cast<std::uint64_t>(seed), 20, 4);
     ASSERT_GT(nest.map().clusters().size(), 10u);
     int chosen = 0;
@@ -80,7 +83,7 @@ TEST(ArpcNest, CandidateSelectionNeverReturnsAPointInsideACluster) {
 }
 
 TEST(ArpcNest, PaperVariantFallsBackToUninformedOnAnEmptyOrCoveredMap) {
-  ArpcNest nest(config_for(ArpcVariant::kPaper));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kPaper));
   EXPECT_FALSE(nest.choose_repulsion_target(0, 1.0).has_value());
   EXPECT_EQ(nest.stats().empty_map_fallbacks, 1);
   report(nest, covering_grid());
@@ -92,7 +95,7 @@ TEST(ArpcNest, PaperVariantFallsBackToUninformedOnAnEmptyOrCoveredMap) {
 }
 
 TEST(ArpcNest, AuthorsVariantTargetsAnEmptyMapAndDeletesTheWorstClusterWhenCovered) {
-  ArpcNest nest(config_for(ArpcVariant::kAuthorsCode));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kAuthorsCode));
   EXPECT_TRUE(nest.choose_repulsion_target(0, 1.0).has_value());
   report(nest, covering_grid());
   nest.post_step({80, 5.0, 16});
@@ -104,7 +107,7 @@ TEST(ArpcNest, AuthorsVariantTargetsAnEmptyMapAndDeletesTheWorstClusterWhenCover
 }
 
 TEST(ArpcNest, ForcedClusterMarksAFailedTargetButNotASuccessfulOne) {
-  ArpcNest nest(config_for(ArpcVariant::kAuthorsCode));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kAuthorsCode));
   const Vec2 a = *nest.choose_repulsion_target(0, 200.0);
   ASSERT_TRUE(nest.choose_repulsion_target(1, 200.0).has_value());
   TripReport failed;
@@ -123,7 +126,7 @@ TEST(ArpcNest, ForcedClusterMarksAFailedTargetButNotASuccessfulOne) {
 }
 
 TEST(ArpcNest, ExhaustedSpiralIsReportedFromTheFieldOnce) {
-  ArpcNest nest(config_for(ArpcVariant::kAuthorsCode));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kAuthorsCode));
   const Vec2 a = *nest.choose_repulsion_target(2, 200.0);
   nest.report_spiral_exhausted(2);
   ASSERT_EQ(nest.map().clusters().size(), 1u);
@@ -133,7 +136,7 @@ TEST(ArpcNest, ExhaustedSpiralIsReportedFromTheFieldOnce) {
 }
 
 TEST(ArpcNest, PaperVariantAddsNoForcedClusters) {
-  ArpcNest nest(config_for(ArpcVariant::kPaper));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kPaper));
   report(nest, {{5, 5}, {5.5, 5}});
   nest.post_step({80, 5.0, 16});
   ASSERT_TRUE(nest.choose_repulsion_target(0, 10.0).has_value());
@@ -144,7 +147,7 @@ TEST(ArpcNest, PaperVariantAddsNoForcedClusters) {
 }
 
 TEST(ArpcNest, TimedOutMissionGetsAForcedClusterAndItsStaleResolutionOneAtTheNest) {
-  ArpcNest nest(config_for(ArpcVariant::kAuthorsCode));
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kAuthorsCode));
   const Vec2 a = *nest.choose_repulsion_target(0, 100.0);
   nest.post_step({16 * 699 + 1, 699.0625, 16});
   EXPECT_TRUE(nest.map().clusters().empty());
@@ -158,25 +161,27 @@ TEST(ArpcNest, TimedOutMissionGetsAForcedClusterAndItsStaleResolutionOneAtTheNes
   ASSERT_EQ(nest.map().clusters().size(), 2u);
   EXPECT_EQ(nest.map().clusters()[1].center, Vec2(0, 0));
   SimConfig c = config_for(ArpcVariant::kAuthorsCode);
-  c.arpc.stale_mission_cluster = ArpcSwitch::kOff;
-  ArpcNest fixed(c);
+  c.params<ArpcParams>().stale_mission_cluster = ArpcSwitch::kOff;
+  ArpcNest fixed = test::nest_for<ArpcController>(c);
   fixed.choose_repulsion_target(0, 100.0);
   fixed.post_step({16 * 700 + 1, 700.0625, 16});
   fixed.report_trip(0, {}, {}, found);
   EXPECT_EQ(fixed.map().clusters().size(), 1u);
 }
 
-TEST(ArpcNest, SnapshotCarriesClustersWithMembersAndSingletons) {
-  ArpcNest nest(config_for(ArpcVariant::kPaper));
+TEST(ArpcNest, LayersCarryClustersTheirMembersAndSingletons) {
+  ArpcNest nest = test::nest_for<ArpcController>(config_for(ArpcVariant::kPaper));
   report(nest, {{1, 1}, {1.5, 1}, {5, 5}});
   nest.post_step({80, 5.0, 16});
-  Snapshot s;
-  nest.fill_snapshot(s);
-  ASSERT_EQ(s.clusters.size(), 1u);
-  EXPECT_EQ(s.clusters[0].members.size(), 2u);
-  EXPECT_EQ(s.clusters[0].visits, 2);
-  EXPECT_NEAR(s.clusters[0].radius_m, 0.25, 1e-12);
-  EXPECT_EQ(s.singletons, (std::vector<Vec2>{{5, 5}}));
+  Layers layers(kArpcLayers.size());
+  nest.fill_layers(layers);
+  const auto& circles = layers[kArpcClusters].circles;
+  ASSERT_EQ(circles.size(), 1u);
+  EXPECT_EQ(layers[kArpcMembers].points.size(), 2u);
+  EXPECT_EQ(circles[0].count, 2);  // visits
+  EXPECT_NEAR(circles[0].radius_m, 0.25, 1e-12);
+  ASSERT_EQ(layers[kArpcSingletons].points.size(), 1u);
+  EXPECT_EQ(layers[kArpcSingletons].points[0].position, Vec2(5, 5));
   std::vector<std::pair<std::string, double>> extras;
   nest.append_extras(extras);
   auto value = [&](const std::string& key) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "controllers/cpfa/cpfa_controller.h"
+#include "sim/sim_config.h"
 
 namespace sf {
 namespace {
@@ -34,13 +35,14 @@ struct ArpcRobotFixture : ::testing::Test {
   }
   /// Re-resolves the settings after a test changed config.
   void init() {
-    settings = resolve_arpc_settings(config);
-    k.cpfa = make_cpfa_constants(config);
+    const ControllerContext context = controller_context(config);
+    settings = resolve_arpc_settings(context, config.params<ArpcParams>());
+    k.cpfa = make_cpfa_constants(context, config.params<CpfaParams>());
     k.settings = &settings;
     CpfaRobot c;
     c.rng = Rng(42);
     robot = make_arpc_robot(c, settings);
-    nest = std::make_unique<ArpcNest>(config);
+    nest = std::make_unique<ArpcNest>(context, settings, config.params<CpfaParams>());
   }
   void set_food(std::vector<Vec2> items) {
     food = std::move(items);
@@ -110,7 +112,7 @@ TEST_F(ArpcRobotFixture, DoesNotRecordWhileDepartingReturningOrSurveying) {
 TEST_F(ArpcRobotFixture, FullMemoryRaisesTheReturnProbability) {
   Command out;
   const ArpcStep s{k, in, out, 0, nullptr};
-  const double p_r = config.cpfa.prob_return_to_nest;
+  const double p_r = config.params<CpfaParams>().prob_return_to_nest;
   EXPECT_DOUBLE_EQ(arpc_return_probability(robot, s), p_r);
   for (int i = 0; i < 49; ++i) robot.memory.record({0.0, 1.0 * i}, 0.75);
   EXPECT_DOUBLE_EQ(arpc_return_probability(robot, s), p_r);
@@ -121,8 +123,8 @@ TEST_F(ArpcRobotFixture, FullMemoryRaisesTheReturnProbability) {
 }
 
 TEST_F(ArpcRobotFixture, FullMemoryReturnRuleSendsTheRobotHome) {
-  config.arpc.full_memory_return_factor = 1000.0;  // p = min(1, 0.001 * 1000)
-  config.arpc.lambda = 2;
+  config.params<ArpcParams>().full_memory_return_factor = 1000.0;  // p = min(1, 0.001 * 1000)
+  config.params<ArpcParams>().lambda = 2;
   init();
   robot.cpfa.state = CpfaState::kSearching;
   in.position = in.target = {2.0, 2.0};  // search target reached
@@ -192,7 +194,7 @@ TEST_F(ArpcRobotFixture, DepartureOrderIsFidelityThenPheromoneThenRepulsion) {
   EXPECT_EQ(out.target, Vec2(-4.0, 1.0));
   EXPECT_EQ(robot.phase, ArpcPhase::kCpfa);
   // Site fidelity comes before the pheromone.
-  config.cpfa.rate_site_fidelity = 1e-9;  // P(k; ~0) = 1
+  config.params<CpfaParams>().rate_site_fidelity = 1e-9;  // P(k; ~0) = 1
   robot.cpfa.state = CpfaState::kReturning;
   robot.cpfa.update_fidelity = true;
   robot.cpfa.site_fidelity = {2.5, -2.0};
@@ -217,7 +219,7 @@ TEST_F(ArpcRobotFixture, AFindOnTheRepulsionLegSendsTheRobotHome) {
 }
 
 TEST_F(ArpcRobotFixture, StopOnPickupCanBeSwitchedOff) {
-  config.arpc.stop_on_pickup = ArpcSwitch::kOff;
+  config.params<ArpcParams>().stop_on_pickup = ArpcSwitch::kOff;
   init();
   robot.phase = ArpcPhase::kRepulsionLeg;
   in.position = {1.0, 1.0};
@@ -269,7 +271,8 @@ TEST_F(ArpcRobotFixture, ArrivalStartsASquareSpiralOfRadiusTauThenRandomSearch) 
   ASSERT_EQ(robot.phase, ArpcPhase::kSpiral);
   ASSERT_TRUE(out.set_target);
   EXPECT_NEAR(out.target.x, 3.0, 1e-12);
-  EXPECT_NEAR(out.target.y, -2.0 + config.arpc.spiral_gap_m, 1e-12);  // first leg: north
+  EXPECT_NEAR(out.target.y, -2.0 + config.params<ArpcParams>().spiral_gap_m,
+              1e-12);  // first leg: north
   follow(out);
   int waypoints = 0;
   for (std::int64_t tick = 16; robot.phase == ArpcPhase::kSpiral && waypoints < 1000; tick += 8) {
@@ -288,7 +291,7 @@ TEST_F(ArpcRobotFixture, ArrivalStartsASquareSpiralOfRadiusTauThenRandomSearch) 
   EXPECT_FALSE(robot.cpfa.informed);  // CPFA's random search from here
   EXPECT_TRUE(robot.trip.spiral_exhausted);
   EXPECT_EQ(radio, (std::vector<std::uint32_t>{0}));
-  EXPECT_NEAR(distance(out.target, in.position), config.cpfa.search_step_m, 1e-12);
+  EXPECT_NEAR(distance(out.target, in.position), config.params<CpfaParams>().search_step_m, 1e-12);
 }
 
 TEST_F(ArpcRobotFixture, SpiralScansForResources) {
@@ -308,7 +311,7 @@ TEST_F(ArpcRobotFixture, SpiralScansForResources) {
 
 struct AuthorsRobotFixture : ArpcRobotFixture {
   void SetUp() override {
-    config.arpc.variant = ArpcVariant::kAuthorsCode;
+    config.params<ArpcParams>().variant = ArpcVariant::kAuthorsCode;
     ArpcRobotFixture::SetUp();
   }
 };
@@ -336,7 +339,7 @@ TEST_F(AuthorsRobotFixture, SkipsTheSurveyAfterAPickup) {
 
 TEST_F(AuthorsRobotFixture, SpiralStartsAfterSixInformedStepsAndEndsWithWallTargets) {
   robot.start_pending = false;
-  config.cpfa.prob_return_to_nest = 0.0;  // no give-up at the ~330 spiral waypoints
+  config.params<CpfaParams>().prob_return_to_nest = 0.0;  // no give-up at the ~330 spiral waypoints
   robot.phase = ArpcPhase::kRepulsionLeg;
   robot.trip.repulsion_trip = true;
   for (int i = 0; i < 4; ++i) robot.memory.record({-6.0 + 2.0 * i, 6.5}, 0.75);
@@ -377,7 +380,7 @@ TEST_F(AuthorsRobotFixture, FruitlessInformedTripsSpiralWithTheLostGrowthForGood
   robot.start_pending = false;
   robot.cpfa.state = CpfaState::kSearching;
   robot.cpfa.informed = true;  // a site-fidelity trip that arrived
-  config.cpfa.prob_return_to_nest = 0.0;
+  config.params<CpfaParams>().prob_return_to_nest = 0.0;
   in.position = in.target = {-1.0, 3.0};
   for (std::int64_t tick = 8; robot.phase == ArpcPhase::kCpfa && tick < 400; tick += 8) {
     at_tick(tick);
@@ -418,7 +421,7 @@ void cover_the_walls(RepulsiveMemory& memory, double h) {
 }
 
 TEST_F(AuthorsRobotFixture, AnExhaustedSpiralTakesOnePlainWallPointThenUnvisitedOnes) {
-  config.cpfa.prob_return_to_nest = 0.0;
+  config.params<CpfaParams>().prob_return_to_nest = 0.0;
   init();
   robot.start_pending = false;
   cover_the_walls(robot.memory, settings.forage_half_m);
@@ -453,8 +456,9 @@ struct AuthorsLostFixture : AuthorsRobotFixture {
   const Vec2 site{2.5, -2.0};
   void SetUp() override {
     AuthorsRobotFixture::SetUp();
-    config.cpfa.rate_site_fidelity = 1e-9;  // P(k; ~0) = 1: site fidelity at every return
-    config.cpfa.prob_return_to_nest = 0.0;
+    config.params<CpfaParams>().rate_site_fidelity =
+        1e-9;  // P(k; ~0) = 1: site fidelity at every return
+    config.params<CpfaParams>().prob_return_to_nest = 0.0;
     init();
     robot.start_pending = false;
   }
@@ -511,7 +515,7 @@ TEST_F(AuthorsLostFixture, WithoutTheFlagTheSameTripSearchesInformed) {
   EXPECT_FALSE(robot.wall_targets);
   const Command out = arrive_and_search();
   ASSERT_TRUE(out.set_target);
-  EXPECT_NEAR(distance(out.target, site), config.cpfa.search_step_m, 1e-12);
+  EXPECT_NEAR(distance(out.target, site), config.params<CpfaParams>().search_step_m, 1e-12);
   EXPECT_TRUE(robot.cpfa.informed);
   EXPECT_EQ(robot.cpfa.search_time, 1);
 }
@@ -527,7 +531,7 @@ TEST_F(AuthorsLostFixture, ASweepTripScansOnceAtTheSiteFirst) {
 }
 
 TEST_F(AuthorsLostFixture, LostFlagIsClearedByAGiveUp) {
-  config.cpfa.prob_return_to_nest = 1.0;
+  config.params<CpfaParams>().prob_return_to_nest = 1.0;
   init();
   robot.start_pending = false;
   robot.lost = true;

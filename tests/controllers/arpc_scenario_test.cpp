@@ -5,7 +5,9 @@
 #include <map>
 #include <string>
 
-#include "experiment/result_json.h"
+#include "config/result_json.h"
+#include "controllers/arpc/arpc_nest.h"
+#include "sim/sim_config.h"
 #include "sim/simulation.h"
 
 namespace sf {
@@ -13,14 +15,14 @@ namespace {
 
 SimConfig small_arena(ArpcVariant variant, std::int64_t seed = 1) {
   SimConfig c;
-  c.swarm.algorithm = Algorithm::kArpc;
+  c.swarm.algorithm = algorithm_index("arpc");
   c.swarm.robots = 6;
   c.swarm.placement = Placement::kNest;
   c.arena.size_m = 5.0;
   c.resources.count = 12;
   c.run.max_time_s = 6000.0;
   c.run.seed = seed;
-  c.arpc.variant = variant;
+  c.params<ArpcParams>().variant = variant;
   return c;
 }
 
@@ -83,9 +85,10 @@ TEST_P(ArpcScenario, SnapshotsCarryTheMapAndTheRecordedPoints) {
   hooks.sample_every_ticks = 80;
   hooks.on_sample = [&](const Snapshot& s) {
     ++samples;
-    max_clusters = std::max(max_clusters, s.clusters.size());
-    max_points = std::max(max_points, s.repulsive_points.size());
-    for (const auto& p : s.repulsive_points) EXPECT_LT(p.robot, 6);
+    ASSERT_EQ(s.layers.size(), kArpcLayers.size());
+    max_clusters = std::max(max_clusters, s.layers[kArpcClusters].circles.size());
+    max_points = std::max(max_points, s.layers[kArpcRepulsive].points.size());
+    for (const auto& p : s.layers[kArpcRepulsive].points) EXPECT_LT(p.tag, 6);  // the robot
     for (const auto& robot : s.robots) EXPECT_LT(robot.state, 6);
   };
   simulate(c, &hooks);

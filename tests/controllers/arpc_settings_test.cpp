@@ -4,14 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include "experiment/config.h"
+#include "config/config.h"
+#include "sim/sim_config.h"
 
 namespace sf {
 namespace {
 
 TEST(ArpcSettings, PaperVariantDefaults) {
   SimConfig c;
-  const ArpcSettings s = resolve_arpc_settings(c);
+  const ArpcSettings s = resolve_arpc_settings(controller_context(c), c.params<ArpcParams>());
   EXPECT_TRUE(s.bounded_memory);
   EXPECT_EQ(s.lambda, 50);
   EXPECT_NEAR(s.tau_m, 0.005 * 196.0, 1e-12);
@@ -39,8 +40,8 @@ TEST(ArpcSettings, PaperVariantDefaults) {
 
 TEST(ArpcSettings, AuthorsCodeVariantDefaults) {
   SimConfig c;
-  c.arpc.variant = ArpcVariant::kAuthorsCode;
-  const ArpcSettings s = resolve_arpc_settings(c);
+  c.params<ArpcParams>().variant = ArpcVariant::kAuthorsCode;
+  const ArpcSettings s = resolve_arpc_settings(controller_context(c), c.params<ArpcParams>());
   EXPECT_FALSE(s.bounded_memory);
   EXPECT_NEAR(s.map.eps_m(), 0.4, 1e-12);
   EXPECT_NEAR(s.map.alpha_m, 0.75, 1e-12);  // alpha still weighs Equation 1 if chosen
@@ -77,7 +78,7 @@ TEST(ArpcSettings, ExplicitKeysOverrideTheVariantInAnyOrder) {
     apply_override(c, "arpc.stop_on_pickup=off");
     apply_override(c, "arpc.lost_persists=off");
     if (variant_last) set_variant();
-    const ArpcSettings s = resolve_arpc_settings(c);
+    const ArpcSettings s = resolve_arpc_settings(controller_context(c), c.params<ArpcParams>());
     EXPECT_TRUE(s.bounded_memory);
     EXPECT_NEAR(s.map.eps_m(), 0.6, 1e-12);
     EXPECT_FALSE(s.archimedean_spiral);
@@ -92,28 +93,29 @@ TEST(ArpcSettings, ExplicitKeysOverrideTheVariantInAnyOrder) {
 TEST(ArpcSettings, TauFollowsTheArenaAndTheMergeFractionCanDiffer) {
   SimConfig c;
   c.arena.size_m = 10.0;
-  c.arpc.merge_tau_area_fraction = 0.01;  // the §4 reading
-  const ArpcSettings s = resolve_arpc_settings(c);
+  c.params<ArpcParams>().merge_tau_area_fraction = 0.01;  // the §4 reading
+  const ArpcSettings s = resolve_arpc_settings(controller_context(c), c.params<ArpcParams>());
   EXPECT_NEAR(s.tau_m, 0.5, 1e-12);
   EXPECT_NEAR(s.map.tau, 1.0, 1e-12);
 }
 
 TEST(ArpcSettings, InconsistentSentinelsAreRejectedWithTheKey) {
   SimConfig c;
-  c.arpc.eps_m = -0.5;
-  EXPECT_NE(arpc_params_problem(c.arpc)->find("arpc.eps_m"), std::string::npos);
-  EXPECT_THROW(resolve_arpc_settings(c), std::invalid_argument);
+  c.params<ArpcParams>().eps_m = -0.5;
+  EXPECT_NE(c.params<ArpcParams>().problem()->find("arpc.eps_m"), std::string::npos);
+  EXPECT_THROW(resolve_arpc_settings(controller_context(c), c.params<ArpcParams>()),
+               std::invalid_argument);
   try {
     validate_config(c, "test");
     FAIL() << "validate_config accepted eps_m = -0.5";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("arpc.eps_m"), std::string::npos);
   }
-  c.arpc.eps_m = -1.0;
-  c.arpc.mission_timeout_s = -3.0;
-  EXPECT_NE(arpc_params_problem(c.arpc)->find("arpc.mission_timeout_s"), std::string::npos);
-  c.arpc.mission_timeout_s = 0.0;
-  EXPECT_FALSE(arpc_params_problem(c.arpc).has_value());
+  c.params<ArpcParams>().eps_m = -1.0;
+  c.params<ArpcParams>().mission_timeout_s = -3.0;
+  EXPECT_NE(c.params<ArpcParams>().problem()->find("arpc.mission_timeout_s"), std::string::npos);
+  c.params<ArpcParams>().mission_timeout_s = 0.0;
+  EXPECT_FALSE(c.params<ArpcParams>().problem().has_value());
   EXPECT_THROW(apply_override(c, "arpc.lambda=0"), ConfigError);
   EXPECT_THROW(apply_override(c, "arpc.survey=true"), ConfigError);  // a choice: off / on
 }

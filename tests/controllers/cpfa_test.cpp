@@ -6,6 +6,7 @@
 
 #include "controllers/cpfa/cpfa_controller.h"
 #include "controllers/cpfa/cpfa_robot.h"
+#include "sim/sim_config.h"
 
 namespace sf {
 namespace {
@@ -20,7 +21,7 @@ struct CpfaFixture : ::testing::Test {
   PheromoneList pheromones{0.03, 0.001};
 
   void SetUp() override {
-    k = make_cpfa_constants(config);
+    k = make_cpfa_constants(controller_context(config), config.params<CpfaParams>());
     robot.rng = Rng(42);
     in.clock = TickClock::at(8, 16);  // a half-second tick
     set_food({});
@@ -40,19 +41,19 @@ struct CpfaFixture : ::testing::Test {
 };
 
 TEST_F(CpfaFixture, DepartingUninformedSwitchesToSearchingWithProbabilityPs) {
-  config.cpfa.prob_switch_to_search = 1.0;
+  config.params<CpfaParams>().prob_switch_to_search = 1.0;
   in.target = {3.0, 6.915};
   in.position = {0.5, 0.5};
   const Command out = step();
   EXPECT_EQ(robot.state, CpfaState::kSearching);
   EXPECT_TRUE(out.stop);
   ASSERT_TRUE(out.set_target);
-  EXPECT_NEAR(distance(out.target, in.position), config.cpfa.search_step_m, 1e-12);
+  EXPECT_NEAR(distance(out.target, in.position), config.params<CpfaParams>().search_step_m, 1e-12);
   EXPECT_FALSE(out.heading_to_nest);
 }
 
 TEST_F(CpfaFixture, DepartingNeverSwitchesBeforeReachingTheNestCentre) {
-  config.cpfa.prob_switch_to_search = 1.0;
+  config.params<CpfaParams>().prob_switch_to_search = 1.0;
   in.target = kNestCentre;  // start-up target
   in.position = {0.5, 0.5};
   step();
@@ -60,7 +61,7 @@ TEST_F(CpfaFixture, DepartingNeverSwitchesBeforeReachingTheNestCentre) {
 }
 
 TEST_F(CpfaFixture, DepartingChecksOnlyOnHalfSecondTicks) {
-  config.cpfa.prob_switch_to_search = 1.0;
+  config.params<CpfaParams>().prob_switch_to_search = 1.0;
   in.target = {3.0, 6.915};
   in.clock = TickClock::at(9, 16);
   step();
@@ -68,7 +69,7 @@ TEST_F(CpfaFixture, DepartingChecksOnlyOnHalfSecondTicks) {
 }
 
 TEST_F(CpfaFixture, ReachingUninformedTargetPicksANewBoundaryPoint) {
-  config.cpfa.prob_switch_to_search = 0.0;
+  config.params<CpfaParams>().prob_switch_to_search = 0.0;
   in.position = in.target = kNestCentre;
   const Command out = step();
   ASSERT_TRUE(out.set_target);
@@ -115,12 +116,12 @@ TEST_F(CpfaFixture, SearchTargetCountsAsReachedWithinTheSquaredToleranceQuirk) {
   in.position = {0.0, 0.0};
   in.target = {0.2, 0.0};  // 0.2 m: reached under the quirk (0.04 < 0.05), not without it
   EXPECT_TRUE(step().set_target);
-  config.cpfa.squared_reached_quirk = false;
+  config.params<CpfaParams>().squared_reached_quirk = false;
   EXPECT_FALSE(step().set_target);
 }
 
 TEST_F(CpfaFixture, SearchingGivesUpWithProbabilityPr) {
-  config.cpfa.prob_return_to_nest = 1.0;
+  config.params<CpfaParams>().prob_return_to_nest = 1.0;
   robot.state = CpfaState::kSearching;
   robot.update_fidelity = true;
   in.position = in.target = {2.0, 2.0};
@@ -131,7 +132,7 @@ TEST_F(CpfaFixture, SearchingGivesUpWithProbabilityPr) {
 }
 
 TEST_F(CpfaFixture, InformedSearchStepsOnlyAfterTheTargetIsTrulyReached) {
-  config.cpfa.prob_return_to_nest = 0.0;
+  config.params<CpfaParams>().prob_return_to_nest = 0.0;
   robot.state = CpfaState::kSearching;
   robot.informed = true;
   in.position = {0.0, 0.0};
@@ -164,8 +165,8 @@ TEST_F(CpfaFixture, ReturningOutsideNestKeepsHeadingHome) {
 }
 
 TEST_F(CpfaFixture, ReturningInNestDeliversLaysPheromoneAndUsesSiteFidelity) {
-  config.cpfa.rate_laying_pheromone = 1e-9;  // P(k; ~0) = 1: always lay
-  config.cpfa.rate_site_fidelity = 1e-9;     // always return to the site
+  config.params<CpfaParams>().rate_laying_pheromone = 1e-9;  // P(k; ~0) = 1: always lay
+  config.params<CpfaParams>().rate_site_fidelity = 1e-9;     // always return to the site
   robot.state = CpfaState::kReturning;
   robot.holding_food = true;
   robot.update_fidelity = true;

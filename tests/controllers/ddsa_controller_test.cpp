@@ -7,8 +7,10 @@
 
 #include <vector>
 
+#include "config/result_json.h"
 #include "controller_harness.h"
-#include "experiment/result_json.h"
+#include "from_config.h"
+#include "sim/sim_config.h"
 #include "sim/simulation.h"
 
 namespace sf {
@@ -16,7 +18,7 @@ namespace {
 
 struct DdsaFixture : ControllerHarness<DdsaController> {
   void SetUp() override {
-    config.swarm.algorithm = Algorithm::kDdsa;
+    config.swarm.algorithm = algorithm_index("ddsa");
     config.swarm.robots = 3;
     follow_budget_ticks = 400000;
     set_food({});
@@ -25,8 +27,9 @@ struct DdsaFixture : ControllerHarness<DdsaController> {
 };
 
 TEST_F(DdsaFixture, EachRobotStartsItsOwnInterlockingSpiralAtTheNest) {
-  DdsaController c(config, 3);
-  DdsaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 3);
+  DdsaController c = make_controller<DdsaController>(ctx, config);
+  DdsaNest nest = c.make_nest(ctx);
   for (robot = 0; robot < 3; ++robot) {
     in.position = {0.5, 0.5};
     in.target = {};
@@ -42,22 +45,23 @@ TEST_F(DdsaFixture, EachRobotStartsItsOwnInterlockingSpiralAtTheNest) {
     ASSERT_TRUE(first.set_target);
     // Robot i (1-based) first drives i gaps north.
     EXPECT_NEAR(first.target.x, 0.0, 1e-12);
-    EXPECT_NEAR(first.target.y, (robot + 1) * config.ddsa.gap_m, 1e-12);
+    EXPECT_NEAR(first.target.y, (robot + 1) * config.params<DdsaParams>().gap_m, 1e-12);
     EXPECT_EQ(c.robot(robot).spiral.robots, 3);
     EXPECT_EQ(c.robot(robot).spiral.robot_index, robot + 1);
   }
 }
 
 TEST_F(DdsaFixture, AfterADeliveryTheRobotResumesItsSpiralWhereItPickedUp) {
-  DdsaController c(config, 3);
-  DdsaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 3);
+  DdsaController c = make_controller<DdsaController>(ctx, config);
+  DdsaNest nest = c.make_nest(ctx);
   in.position = kNestCentre;
   step(c, nest);
   advance(1);
   step(c, nest);
   ASSERT_EQ(state(c), "spiralling");
   // Robot 1 of 3: legs 1, 1, 2, 2, then 5 north at x = -1 gap. Put an item on that leg.
-  const double g = config.ddsa.gap_m;
+  const double g = config.params<DdsaParams>().gap_m;
   set_food({{-g, 1.5 * g}});
   follow(c, nest, [&] { return c.robot(robot).cpfa.holding_food; });
   ASSERT_TRUE(c.robot(robot).cpfa.holding_food);
@@ -77,8 +81,9 @@ TEST_F(DdsaFixture, AfterADeliveryTheRobotResumesItsSpiralWhereItPickedUp) {
 
 TEST_F(DdsaFixture, OnceTheSpiralLeavesTheArenaTheRobotFallsBackToCpfaSearch) {
   config.arena.size_m = 1.5;  // forage square +-0.665 m: a few circuits only
-  DdsaController c(config, 3);
-  DdsaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 3);
+  DdsaController c = make_controller<DdsaController>(ctx, config);
+  DdsaNest nest = c.make_nest(ctx);
   in.position = kNestCentre;
   follow(c, nest, [&] { return state(c) == "fallback_searching"; });
   EXPECT_EQ(state(c), "fallback_searching");
@@ -88,9 +93,10 @@ TEST_F(DdsaFixture, OnceTheSpiralLeavesTheArenaTheRobotFallsBackToCpfaSearch) {
 
 TEST_F(DdsaFixture, RestartRunsTheSpiralAgainFromTheNest) {
   config.arena.size_m = 1.5;
-  config.ddsa.after_spiral = DdsaAfterSpiral::kRestart;
-  DdsaController c(config, 3);
-  DdsaNest nest(config);
+  config.params<DdsaParams>().after_spiral = DdsaAfterSpiral::kRestart;
+  const ControllerContext ctx = test::context_for(config, 3);
+  DdsaController c = make_controller<DdsaController>(ctx, config);
+  DdsaNest nest = c.make_nest(ctx);
   in.position = kNestCentre;
   follow(c, nest, [&] { return c.robot(robot).spiral.waypoints_reached > 0; });
   follow(c, nest, [&] { return c.robot(robot).spiral.waypoints_reached == 0; });
@@ -101,7 +107,7 @@ TEST_F(DdsaFixture, RestartRunsTheSpiralAgainFromTheNest) {
 
 SimConfig small_arena() {
   SimConfig c;
-  c.swarm.algorithm = Algorithm::kDdsa;
+  c.swarm.algorithm = algorithm_index("ddsa");
   c.swarm.robots = 6;
   c.swarm.placement = Placement::kNest;
   c.arena.size_m = 4.0;
@@ -114,7 +120,7 @@ TEST(DdsaScenario, CollectsEveryResourceOfASmallArenaWithEitherFallback) {
   for (DdsaAfterSpiral after : {DdsaAfterSpiral::kCpfa, DdsaAfterSpiral::kRestart})
     for (std::int64_t seed : {1, 2, 3}) {
       SimConfig c = small_arena();
-      c.ddsa.after_spiral = after;
+      c.params<DdsaParams>().after_spiral = after;
       c.run.seed = seed;
       const RunResult r = simulate(c);
       EXPECT_EQ(r.collected, 12) << seed;

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "config/result_json.h"
 #include "controller_harness.h"
-#include "experiment/result_json.h"
+#include "from_config.h"
+#include "sim/sim_config.h"
 #include "sim/simulation.h"
 
 namespace sf {
@@ -19,9 +21,9 @@ namespace {
 
 struct GpfaFixture : ControllerHarness<GpfaController> {
   void SetUp() override {
-    config.swarm.algorithm = Algorithm::kGpfa;
-    config.cpfa.rate_site_fidelity = 100.0;     // P(k; 100) ~ 0: never site fidelity
-    config.cpfa.rate_laying_pheromone = 100.0;  // never a pheromone
+    config.swarm.algorithm = algorithm_index("gpfa");
+    config.params<CpfaParams>().rate_site_fidelity = 100.0;  // P(k; 100) ~ 0: never site fidelity
+    config.params<CpfaParams>().rate_laying_pheromone = 100.0;  // never a pheromone
     set_food({});
     advance(0);
   }
@@ -31,14 +33,15 @@ struct GpfaFixture : ControllerHarness<GpfaController> {
 struct GpfaFixedGridFixture : GpfaFixture {
   void SetUp() override {
     GpfaFixture::SetUp();
-    config.gpfa.grid = GpfaGrid::kFixedSize;
-    config.gpfa.random_walk_after_spiral = false;
+    config.params<GpfaParams>().grid = GpfaGrid::kFixedSize;
+    config.params<GpfaParams>().random_walk_after_spiral = false;
   }
 };
 
 TEST_F(GpfaFixedGridFixture, FirstTripGoesToACellOfTheNestBlockAndSpiralsThere) {
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   EXPECT_EQ(state(c), "returning");
   in.position = {0.0, 0.0};
   const Command out = step(c, nest);
@@ -65,8 +68,9 @@ TEST_F(GpfaFixedGridFixture, FirstTripGoesToACellOfTheNestBlockAndSpiralsThere) 
 }
 
 TEST_F(GpfaFixedGridFixture, AnEmptySpiralIsReportedAndCountsItsCellOnly) {
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   in.position = {0.0, 0.0};
   const Vec2 cell_centre = step(c, nest).target;
   follow(c, nest, [&] { return state(c) == "returning"; });
@@ -93,12 +97,13 @@ TEST_F(GpfaFixedGridFixture, AnEmptySpiralIsReportedAndCountsItsCellOnly) {
 }
 
 TEST_F(GpfaFixture, Arena3x3TripsGoToTheLeastVisitedOfTheNineCells) {
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   ASSERT_EQ(nest.grid().cell_count(), 9);
   // Every cell but one visited once: every choice is that one, wherever the robot last was.
   const GridGeometry& g = nest.grid().geometry();
-  std::vector<Vec2> visited;  // three points per cell: config.gpfa.visit_min_points
+  std::vector<Vec2> visited;  // three points per cell: config.params<GpfaParams>().visit_min_points
   for (std::int32_t cell = 0; cell < 9; ++cell)
     for (int k = 0; k < 3 && cell != 2; ++k) visited.push_back(g.centre_of(cell));
   nest.report(visited, 10.0);
@@ -116,9 +121,10 @@ TEST_F(GpfaFixture, Arena3x3TripsGoToTheLeastVisitedOfTheNineCells) {
 /// A robot pushed out of its cell while spiralling (traffic at a ring along the edge) reports
 /// points of its own cell only: the neighbour, not searched, gains no visit.
 TEST_F(GpfaFixture, ASpiralPushedIntoTheNeighbourCreditsItsOwnCellOnly) {
-  config.gpfa.random_walk_after_spiral = false;
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  config.params<GpfaParams>().random_walk_after_spiral = false;
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   in.position = {0.0, 0.0};
   const Vec2 centre = step(c, nest).target;
   const GridGeometry& g = nest.grid().geometry();
@@ -153,8 +159,9 @@ TEST_F(GpfaFixture, ASpiralPushedIntoTheNeighbourCreditsItsOwnCellOnly) {
 /// fallback), which can find what the spiral missed; with the option off it returns home.
 TEST_F(GpfaFixture, AnEmptySpiralFallsBackToARandomWalk) {
   config.arena.size_m = 3.0;  // 1 m cells: a short spiral
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   in.position = {0.0, 0.0};
   step(c, nest);
   follow(c, nest, [&] { return state(c) == "random_walk"; });
@@ -173,9 +180,10 @@ TEST_F(GpfaFixture, AnEmptySpiralFallsBackToARandomWalk) {
 
 TEST_F(GpfaFixture, WithoutTheFallbackAnEmptySpiralGoesHome) {
   config.arena.size_m = 3.0;
-  config.gpfa.random_walk_after_spiral = false;
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  config.params<GpfaParams>().random_walk_after_spiral = false;
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   in.position = {0.0, 0.0};
   step(c, nest);
   follow(c, nest, [&] { return state(c) != "to_cell" && state(c) != "spiralling"; });
@@ -185,8 +193,9 @@ TEST_F(GpfaFixture, WithoutTheFallbackAnEmptySpiralGoesHome) {
 }
 
 TEST_F(GpfaFixture, APickupCutsTheSpiralWhichTheNextTripResumes) {
-  GpfaController c(config, 1);
-  GpfaNest nest(config);
+  const ControllerContext ctx = test::context_for(config, 1);
+  GpfaController c = make_controller<GpfaController>(ctx, config);
+  GpfaNest nest = c.make_nest(ctx);
   in.position = {0.0, 0.0};
   const Vec2 cell_centre = step(c, nest).target;
   // A resource on the second ring of the spiral.
@@ -213,8 +222,9 @@ TEST_F(GpfaFixture, APickupCutsTheSpiralWhichTheNextTripResumes) {
 }
 
 TEST_F(GpfaFixture, NestTargetsStayInsideTheForageSquare) {
-  config.gpfa.cell_size_m = 3.0;  // 5 columns: the last ones extend past the arena edge
-  GpfaNest nest(config);
+  config.params<GpfaParams>().cell_size_m =
+      3.0;  // 5 columns: the last ones extend past the arena edge
+  GpfaNest nest = test::nest_for<GpfaController>(config);
   const double h = config.arena.forage_half_m();
   for (Vec2 ref : {Vec2{6.9, 6.9}, Vec2{-6.9, 6.9}, Vec2{6.9, -6.9}, Vec2{0, 0}}) {
     for (int k = 0; k < 20; ++k) {
@@ -225,7 +235,7 @@ TEST_F(GpfaFixture, NestTargetsStayInsideTheForageSquare) {
   }
 }
 
-SimConfig small_arena(Algorithm algorithm) {
+SimConfig small_arena(int algorithm) {
   SimConfig c;
   c.swarm.algorithm = algorithm;
   c.swarm.robots = 6;
@@ -238,7 +248,7 @@ SimConfig small_arena(Algorithm algorithm) {
 
 TEST(GpfaScenario, CollectsEveryResourceOfASmallArena) {
   for (std::int64_t seed : {1, 2, 3}) {
-    SimConfig c = small_arena(Algorithm::kGpfa);
+    SimConfig c = small_arena(algorithm_index("gpfa"));
     c.run.seed = seed;
     const RunResult r = simulate(c);
     EXPECT_EQ(r.collected, 12) << seed;
@@ -247,7 +257,7 @@ TEST(GpfaScenario, CollectsEveryResourceOfASmallArena) {
 }
 
 TEST(GpfaScenario, SameSeedSameRunDifferentSeedDifferentRun) {
-  SimConfig c = small_arena(Algorithm::kGpfa);
+  SimConfig c = small_arena(algorithm_index("gpfa"));
   const std::string a = run_result_json(c, simulate(c));
   EXPECT_EQ(run_result_json(c, simulate(c)), a);
   c.run.seed = 2;
@@ -256,20 +266,20 @@ TEST(GpfaScenario, SameSeedSameRunDifferentSeedDifferentRun) {
 
 TEST(GpfaScenario, SnapshotsCarryTheVisitGrid) {
   for (GpfaGrid grid : {GpfaGrid::kArena3x3, GpfaGrid::kFixedSize}) {
-    SimConfig c = small_arena(Algorithm::kGpfa);
-    c.gpfa.grid = grid;
+    SimConfig c = small_arena(algorithm_index("gpfa"));
+    c.params<GpfaParams>().grid = grid;
     c.run.max_time_s = 600.0;
     RunHooks hooks;
     hooks.sample_every_ticks = 16 * 100;
-    VisitGridSnapshot last;
-    hooks.on_sample = [&](const Snapshot& s) { last = s.visit_grid; };
+    LayerGrid last;
+    hooks.on_sample = [&](const Snapshot& s) { last = s.layers.at(kGpfaHeatmap).grid; };
     const RunResult r = simulate(c, &hooks);
     const int cols = grid == GpfaGrid::kArena3x3 ? 3 : 4;  // 4 m arena: thirds, or 1 m cells
     EXPECT_EQ(last.cols, cols);
     EXPECT_EQ(last.rows, cols);
-    EXPECT_EQ(last.visits.size(), static_cast<size_t>(cols * cols));
+    EXPECT_EQ(last.counts.size(), static_cast<size_t>(cols * cols));
     std::int64_t total = 0;
-    for (std::int32_t v : last.visits) total += v;
+    for (std::int32_t v : last.counts) total += v;
     EXPECT_GT(total, 0);
     bool has_extra = false;
     for (const auto& [key, value] : r.extras) has_extra |= key == "gpfa_cells_visited" && value > 0;
@@ -287,7 +297,7 @@ double extra(const RunResult& r, std::string_view key) {
 /// Telemetry: trips by kind with CPFA's names plus grid_trips, robot time per state (all of it,
 /// random_walk included), and when 50 / 90 / 100 % of the cells were first visited.
 TEST(GpfaScenario, ExtrasCountTripsTimePerStateAndCellsVisitedOverTime) {
-  SimConfig c = small_arena(Algorithm::kGpfa);
+  SimConfig c = small_arena(algorithm_index("gpfa"));
   c.run.seed = 2;
   const RunResult r = simulate(c);
   ASSERT_TRUE(r.completion_s.has_value());

@@ -9,11 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "config/config.h"
+#include "config/config_limits.h"
 #include "controllers/gpfa/gpfa_controller.h"
 #include "controllers/gpfa/gpfa_geometry.h"
-#include "experiment/config.h"
-#include "experiment/config_limits.h"
 #include "motion/spiral.h"
+#include "sim/sim_config.h"
 #include "sim/simulation.h"
 #include "spatial/uniform_grid.h"
 #include "world/world_params.h"
@@ -93,7 +94,7 @@ double worst_distance(const PathIndex& index, Vec2 lo, Vec2 hi, double step) {
 
 SimConfig gpfa_config(double arena_m) {
   SimConfig c;
-  c.swarm.algorithm = Algorithm::kGpfa;
+  c.swarm.algorithm = algorithm_index("gpfa");
   c.arena.size_m = arena_m;
   return c;
 }
@@ -102,7 +103,7 @@ SimConfig gpfa_config(double arena_m) {
 
 TEST(GpfaCells, Arena3x3SplitsEveryArenaIntoThirds) {
   for (double arena : {8.0, 10.0, 12.0, 14.0, 16.0, 7.3}) {
-    const GridGeometry g = gpfa_grid_geometry(gpfa_config(arena));
+    const GridGeometry g = gpfa_grid_geometry(arena, gpfa_config(arena).params<GpfaParams>());
     EXPECT_EQ(g.cols, 3) << arena;
     EXPECT_DOUBLE_EQ(g.cell_m, arena / 3.0);
     EXPECT_EQ(g.cell_of({-0.5 * arena + 1e-6, -0.5 * arena + 1e-6}), 0);
@@ -117,16 +118,17 @@ TEST(GpfaCells, Arena3x3SplitsEveryArenaIntoThirds) {
 
 TEST(GpfaCells, FixedSizeKeepsTheOldOneMetreGrid) {
   SimConfig c = gpfa_config(14.0);
-  c.gpfa.grid = GpfaGrid::kFixedSize;
-  const GridGeometry g = gpfa_grid_geometry(c);
+  c.params<GpfaParams>().grid = GpfaGrid::kFixedSize;
+  const GridGeometry g = gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>());
   EXPECT_EQ(g.cols, 14);
   EXPECT_DOUBLE_EQ(g.cell_m, 1.0);
   EXPECT_EQ(g.cell_of({0.5, 0.5}), 7 * 14 + 7);
-  c.gpfa.cell_size_m = 14.0 / 3.0;  // fixed cells of a third of the paper arena
+  c.params<GpfaParams>().cell_size_m = 14.0 / 3.0;  // fixed cells of a third of the paper arena
   c.arena.size_m = 16.0;
-  EXPECT_EQ(gpfa_grid_geometry(c).cols, 4);  // the last column extends past the edge
+  EXPECT_EQ(gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>()).cols,
+            4);  // the last column extends past the edge
   c.arena.size_m = 14.0;
-  EXPECT_EQ(gpfa_grid_geometry(c).cols, 3);
+  EXPECT_EQ(gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>()).cols, 3);
 }
 
 TEST(GpfaCells, ClampIntoKeepsAPointInItsCell) {
@@ -170,7 +172,8 @@ TEST(GpfaSpiral, FittedGapEndsWholeRingsAtTheCellEdge) {
 /// cell to the path is the predicted worst distance, and within the scan reach.
 TEST(GpfaSpiral, EveryPointOfTheCellIsWithinTheScanReachOfThePath) {
   const SimConfig config = gpfa_config(14.0);
-  const double reach = gpfa_scan_reach_m(config);
+  const double reach =
+      gpfa_scan_reach_m(config.motion.forward_speed_mps, config.params<CpfaParams>());
   EXPECT_NEAR(reach, std::sqrt(0.13 * 0.13 - 0.04 * 0.04), 1e-12);
   for (double cell : {1.0, 8.0 / 3.0, 14.0 / 3.0, 16.0 / 3.0}) {
     for (double step : {0.0, 0.5}) {
@@ -208,12 +211,12 @@ TEST(GpfaSpiral, ConfigCheckRefusesExactlyTheSpiralsThatLeaveStrips) {
       for (double radius : {0.5, 0.47, 0.45, 0.4})
         for (double cell : {1.0, 1.7, 2.9}) {
           SimConfig c = gpfa_config(14.0);
-          c.gpfa.grid = GpfaGrid::kFixedSize;
-          c.gpfa.cell_size_m = cell;
-          c.gpfa.spiral_gap_m = gap;
-          c.gpfa.spiral_radius_cells = radius;
-          c.gpfa.fit_spiral_gap = fit;
-          const CellSpiral s = fit_cell_spiral(cell, c.gpfa);
+          c.params<GpfaParams>().grid = GpfaGrid::kFixedSize;
+          c.params<GpfaParams>().cell_size_m = cell;
+          c.params<GpfaParams>().spiral_gap_m = gap;
+          c.params<GpfaParams>().spiral_radius_cells = radius;
+          c.params<GpfaParams>().fit_spiral_gap = fit;
+          const CellSpiral s = fit_cell_spiral(cell, c.params<GpfaParams>());
           const Path path = follow(make_square_spiral({0, 0}, s.gap_m, s.radius_m), {0, 0});
           const PathIndex index(path, 0.5);  // exact up to 1 m
           const Vec2 half{0.5 * cell, 0.5 * cell};
@@ -224,12 +227,15 @@ TEST(GpfaSpiral, ConfigCheckRefusesExactlyTheSpiralsThatLeaveStrips) {
           const auto problem = config_problem(c);
           if (problem) {
             ++refused;
-            EXPECT_GT(predicted, gpfa_scan_reach_m(c)) << *problem;
+            EXPECT_GT(predicted,
+                      gpfa_scan_reach_m(c.motion.forward_speed_mps, c.params<CpfaParams>()))
+                << *problem;
             EXPECT_EQ(problem->rfind("key", 0), 0u) << *problem;
             EXPECT_EQ(problem->find('\n'), std::string::npos);
           } else {
             ++accepted;
-            EXPECT_LE(worst, gpfa_scan_reach_m(c)) << fit << " " << gap << " " << radius;
+            EXPECT_LE(worst, gpfa_scan_reach_m(c.motion.forward_speed_mps, c.params<CpfaParams>()))
+                << fit << " " << gap << " " << radius;
           }
         }
   EXPECT_GT(refused, 20);
@@ -239,27 +245,29 @@ TEST(GpfaSpiral, ConfigCheckRefusesExactlyTheSpiralsThatLeaveStrips) {
 TEST(GpfaSpiral, ConfigCheckNamesTheKeyAtFault) {
   SimConfig c = gpfa_config(14.0);
   EXPECT_FALSE(config_problem(c));
-  c.gpfa.spiral_gap_m = 0.25;
+  c.params<GpfaParams>().spiral_gap_m = 0.25;
   auto problem = config_problem(c);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->rfind("key 'gpfa.spiral_gap_m': a spiral gap of", 0), 0u) << *problem;
   c = gpfa_config(14.0);
-  c.gpfa.spiral_radius_cells = 0.4;
+  c.params<GpfaParams>().spiral_radius_cells = 0.4;
   problem = config_problem(c);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->rfind("key 'gpfa.spiral_radius_cells'", 0), 0u) << *problem;
   c = gpfa_config(14.0);
-  c.gpfa.grid = GpfaGrid::kFixedSize;
-  c.gpfa.fit_spiral_gap = false;  // 1 m cells, 0.18 m as given: rings at 0.18 and 0.36 m only
-  c.gpfa.spiral_gap_m = 0.18;
+  c.params<GpfaParams>().grid = GpfaGrid::kFixedSize;
+  c.params<GpfaParams>().fit_spiral_gap =
+      false;  // 1 m cells, 0.18 m as given: rings at 0.18 and 0.36 m only
+  c.params<GpfaParams>().spiral_gap_m = 0.18;
   problem = config_problem(c);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->rfind("keys 'gpfa.cell_size_m' / 'gpfa.spiral_gap_m'", 0), 0u) << *problem;
-  c.gpfa.spiral_gap_m = 0.16;  // the former 1 m grid's 0.16 m gap: rings up to 0.48 m
-  c.gpfa.spiral_radius_cells = 0.49;
+  c.params<GpfaParams>().spiral_gap_m =
+      0.16;  // the former 1 m grid's 0.16 m gap: rings up to 0.48 m
+  c.params<GpfaParams>().spiral_radius_cells = 0.49;
   EXPECT_FALSE(config_problem(c));
-  c.swarm.algorithm = Algorithm::kCpfa;  // only GPFA runs are checked
-  c.gpfa.spiral_gap_m = 0.5;
+  c.swarm.algorithm = algorithm_index("cpfa");  // only GPFA runs are checked
+  c.params<GpfaParams>().spiral_gap_m = 0.5;
   EXPECT_FALSE(config_problem(c));
 }
 
@@ -268,8 +276,8 @@ TEST(GpfaSpiral, ConfigCheckNamesTheKeyAtFault) {
 TEST(GpfaSpiral, TheNineSpiralsOfEachPaperArenaCoverEveryResourcePosition) {
   for (double arena : {8.0, 10.0, 12.0, 14.0, 16.0}) {
     SimConfig c = gpfa_config(arena);
-    const GridGeometry g = gpfa_grid_geometry(c);
-    const CellSpiral s = fit_cell_spiral(g.cell_m, c.gpfa);
+    const GridGeometry g = gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>());
+    const CellSpiral s = fit_cell_spiral(g.cell_m, c.params<GpfaParams>());
     const double forage = c.arena.forage_half_m();
     Path all;
     std::vector<Path> paths;
@@ -292,7 +300,8 @@ TEST(GpfaSpiral, TheNineSpiralsOfEachPaperArenaCoverEveryResourcePosition) {
         worst = std::max(worst, worst_distance(index, lo, hi, 0.02));
       }
     }
-    EXPECT_LE(worst, gpfa_scan_reach_m(c)) << arena;
+    EXPECT_LE(worst, gpfa_scan_reach_m(c.motion.forward_speed_mps, c.params<CpfaParams>()))
+        << arena;
   }
 }
 
@@ -310,7 +319,7 @@ struct DrivenSpiral {
 DrivenSpiral drive_one_spiral(SimConfig c) {
   c.swarm.robots = 1;
   c.resources.count = 1;
-  c.cpfa.food_detection_radius_m = 1e-3;
+  c.params<CpfaParams>().food_detection_radius_m = 1e-3;
   c.run.max_time_s = 3000.0;
   DrivenSpiral out;
   int after = 0;
@@ -323,7 +332,7 @@ DrivenSpiral drive_one_spiral(SimConfig c) {
       out.scans.push_back(r.position);
   };
   simulate(c, &hooks);
-  const GridGeometry g = gpfa_grid_geometry(c);
+  const GridGeometry g = gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>());
   if (!out.scans.empty()) out.cell = g.cell_of(out.scans[out.scans.size() / 2]);
   return out;
 }
@@ -331,7 +340,7 @@ DrivenSpiral drive_one_spiral(SimConfig c) {
 /// Largest distance from a point of the cell (clipped to where resources can lie) to the nearest
 /// scan position (capped at 1 m).
 double worst_scan_distance(const DrivenSpiral& d, const SimConfig& c) {
-  const GridGeometry g = gpfa_grid_geometry(c);
+  const GridGeometry g = gpfa_grid_geometry(c.arena.size_m, c.params<GpfaParams>());
   const Vec2 centre = g.centre_of(d.cell);
   const double edge = c.arena.forage_half_m() - c.resources.item_radius_m;
   const Vec2 lo{std::max(-edge, centre.x - 0.5 * g.cell_m),
@@ -360,12 +369,12 @@ TEST(GpfaSpiral, ADrivenSpiralScansItsWholeCell) {
     for (std::int64_t seed : {1, 2, 3}) {
       SimConfig c = gpfa_config(14.0);
       c.run.seed = seed;
-      c.gpfa.grid = grid;
+      c.params<GpfaParams>().grid = grid;
       const DrivenSpiral d = drive_one_spiral(c);
       ASSERT_GE(d.cell, 0);
       EXPECT_GT(d.scans.size(), grid == GpfaGrid::kArena3x3 ? 1500u : 120u);
       const double worst = worst_scan_distance(d, c);
-      EXPECT_LE(worst, c.cpfa.food_detection_radius_m)
+      EXPECT_LE(worst, c.params<CpfaParams>().food_detection_radius_m)
           << static_cast<int>(grid) << " seed " << seed << " cell " << d.cell;
     }
   }

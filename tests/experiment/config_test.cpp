@@ -1,4 +1,4 @@
-#include "experiment/config.h"
+#include "config/config.h"
 
 #include <gtest/gtest.h>
 
@@ -19,14 +19,14 @@ std::string error_of(const std::string& text) {
 
 TEST(Config, DefaultsArePaperExperimentTwoWithCpfa) {
   const SimConfig c;
-  EXPECT_EQ(c.swarm.algorithm, Algorithm::kCpfa);
+  EXPECT_EQ(c.swarm.algorithm, algorithm_index("cpfa"));
   EXPECT_EQ(c.swarm.robots, 16);
   EXPECT_EQ(c.arena.size_m, 14.0);
   EXPECT_EQ(c.resources.count, 48);
   EXPECT_EQ(c.run.max_time_s, 8000.0);
   EXPECT_EQ(c.run.ticks_per_second, 16);
-  EXPECT_EQ(c.cpfa.prob_switch_to_search, 0.504);
-  EXPECT_EQ(c.cpfa.rate_pheromone_decay, 0.03);
+  EXPECT_EQ(c.params<CpfaParams>().prob_switch_to_search, 0.504);
+  EXPECT_EQ(c.params<CpfaParams>().rate_pheromone_decay, 0.03);
 }
 
 TEST(Config, ParsesSectionsAndKeys) {
@@ -69,7 +69,7 @@ TEST(Config, OverridesParseValuesAndNameTheFlag) {
   apply_override(c, "swarm.algorithm=cpfa");
   apply_override(c, "cpfa.squared_reached_quirk=false");
   EXPECT_EQ(c.arena.size_m, 10.0);
-  EXPECT_FALSE(c.cpfa.squared_reached_quirk);
+  EXPECT_FALSE(c.params<CpfaParams>().squared_reached_quirk);
   try {
     apply_override(c, "run.seed=abc");
     FAIL();

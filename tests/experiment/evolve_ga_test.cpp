@@ -1,7 +1,7 @@
 // GA operators: bounds are respected (clamp, reflect, integers), initial distributions follow
 // the spec, elites survive unchanged, selection favours better genomes, and everything is a
 // function of the random stream.
-#include "experiment/evolve_ga.h"
+#include "evolve/evolve_ga.h"
 
 #include <gtest/gtest.h>
 

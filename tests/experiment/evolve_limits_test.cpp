@@ -1,13 +1,13 @@
 // Limits of an evolution (evolve_limits.h): the whole evolution against the sweep's
 // robot-tick limit, the largest genome against the per-run limits, the base configuration
 // against config_problem; every refusal is one line naming the file.
-#include "experiment/evolve_limits.h"
+#include "evolve/evolve_limits.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "experiment/config_limits.h"
+#include "config/config_limits.h"
 
 namespace sf {
 namespace {
@@ -86,11 +86,12 @@ TEST(EvolveLimits, LargestGenomeTakesEachGeneAtItsLargerBound) {
   EXPECT_DOUBLE_EQ(evolve_robot_ticks(spec), 2.0 * 4 * 1 * (200 * 1200.0 * 16));
   // Memory of a GPFA run grows as the cells shrink: the smaller bound is the larger genome.
   EvolveSpec gpfa = spec;
-  gpfa.base.swarm.algorithm = Algorithm::kGpfa;
-  gpfa.base.gpfa.grid = GpfaGrid::kFixedSize;  // gpfa.cell_size_m sizes the fixed-size grid only
+  gpfa.base.swarm.algorithm = algorithm_index("gpfa");
+  gpfa.base.params<GpfaParams>().grid =
+      GpfaGrid::kFixedSize;  // gpfa.cell_size_m sizes the fixed-size grid only
   const LargestGenome memory = largest_genome(gpfa, estimated_run_memory_bytes);
   EXPECT_EQ(memory.config.swarm.robots, 200);
-  EXPECT_DOUBLE_EQ(memory.config.gpfa.cell_size_m, 0.5);
+  EXPECT_DOUBLE_EQ(memory.config.params<GpfaParams>().cell_size_m, 0.5);
   EXPECT_DOUBLE_EQ(memory.config.run.max_time_s, 1200.0);  // no effect on memory: the max
   EXPECT_EQ(memory.genes, "'swarm.robots' = 200, 'gpfa.cell_size_m' = 0.5");
 }

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "experiment/evolve_command.h"
-#include "experiment/evolve_eval.h"
-#include "experiment/evolve_store.h"
-#include "experiment/store_sqlite.h"
+#include "cli/evolve_command.h"
+#include "evolve/evolve_eval.h"
+#include "evolve/evolve_store.h"
+#include "store/store_sqlite.h"
 #include "store_test_support.h"
 
 namespace sf {

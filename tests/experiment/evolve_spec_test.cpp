@@ -1,6 +1,6 @@
 // Evolve files: a valid file parses with its genes in order; every kind of mistake is one
 // ConfigError naming the file and line (or the key); the hash ignores only name and generations.
-#include "experiment/evolve_spec.h"
+#include "evolve/evolve_spec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Output and input files (experiment/file_io.h), quoting of user input in errors, and the
 // axis checks of sweep files that compare by key and by value.
-#include "experiment/file_io.h"
+#include "config/file_io.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "experiment/config.h"
-#include "experiment/sweep.h"
+#include "config/config.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {

@@ -1,15 +1,16 @@
 // MPI messages and launch detection: a real run's result survives the round trip bit for bit,
 // damaged messages are rejected, and MPI is only considered launched by a launcher.
-#include "experiment/mpi_codec.h"
+#include "cluster/mpi_codec.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
 
-#include "experiment/mpi_env.h"
-#include "experiment/mpi_tasks.h"
+#include "cluster/mpi_env.h"
+#include "cluster/mpi_tasks.h"
 #include "sim/simulation.h"
+#include "sim/timeseries.h"
 
 namespace sf {
 namespace {
@@ -21,7 +22,7 @@ RunResult small_run() {
   config.resources.count = 6;
   config.run.max_time_s = 400.0;
   config.run.seed = 17;
-  RunResult result = simulate(config);
+  RunResult result = simulate_with_timeseries(config, 20.0);
   result.wall_s = 0.123;
   result.extras = {{"clusters", 3.0}, {"merges", 0.5}};
   return result;
@@ -44,6 +45,8 @@ TEST(MpiCodec, RunResultRoundTripsExactly) {
   EXPECT_EQ(r.last_pickup_s, original.last_pickup_s);
   EXPECT_EQ(r.completion_s, original.completion_s);
   EXPECT_EQ(r.extras, original.extras);
+  ASSERT_GT(original.timeseries.samples.size(), 2u);
+  EXPECT_EQ(r.timeseries, original.timeseries);
   ASSERT_EQ(r.events.size(), original.events.size());
   for (std::size_t i = 0; i < r.events.size(); ++i) {
     EXPECT_EQ(r.events[i].time_s, original.events[i].time_s);

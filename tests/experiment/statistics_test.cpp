@@ -1,4 +1,4 @@
-#include "experiment/statistics.h"
+#include "fidelity/statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "experiment/export.h"
-#include "experiment/export_command.h"
-#include "experiment/store.h"
-#include "experiment/sweep.h"
+#include "cli/export_command.h"
+#include "store/export.h"
+#include "store/store.h"
 #include "store_test_support.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {
@@ -93,7 +93,7 @@ TEST(StoreExport, OneCsvPerTableRoundTrips) {
   for (const auto& entry : fs::directory_iterator(out)) files.push_back(entry.path().filename());
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"deliveries.csv", "milestones.csv", "pickups.csv",
-                                             "runs.csv", "sweeps.csv"}));
+                                             "runs.csv", "sweeps.csv", "timeseries.csv"}));
 
   const Records sweeps = parse_csv(read_text(out + "/sweeps.csv"));
   ASSERT_EQ(sweeps.size(), 2u);
@@ -122,6 +122,22 @@ TEST(StoreExport, OneCsvPerTableRoundTrips) {
   EXPECT_EQ(pickups[0], (std::vector<std::string>{"run_id", "idx", "time_s"}));
   EXPECT_EQ(pickups[1], (std::vector<std::string>{"1", "0", "1.25"}));
   EXPECT_NE(read_text(out + "/deliveries.csv").find("\r\n"), std::string::npos);
+  const Records series = parse_csv(read_text(out + "/timeseries.csv"));
+  ASSERT_EQ(series.size(), 1u);  // no run was sampled: the header only
+  EXPECT_EQ(series[0][1], "time_s");
+}
+
+TEST(StoreExport, AVersionOneStoreHasNoTimeSeriesFile) {
+  ScratchDir dir;
+  const std::string db = make_store(dir);
+  {
+    SqliteDb raw(db, SqliteDb::Mode::kReadWriteCreate);
+    raw.exec("DROP TABLE timeseries; UPDATE meta SET value = '1' WHERE key = 'schema_version'");
+  }
+  const std::string out = dir.file("csv");
+  EXPECT_EQ(export_store_csv(db, out), 2);
+  EXPECT_TRUE(fs::exists(out + "/runs.csv"));
+  EXPECT_FALSE(fs::exists(out + "/timeseries.csv"));
 }
 
 TEST(StoreExport, BadInputWritesNothing) {

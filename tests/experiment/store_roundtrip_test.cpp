@@ -5,9 +5,9 @@
 #include <string>
 
 #include "core/hash.h"
-#include "experiment/store.h"
-#include "experiment/sweep.h"
+#include "store/store.h"
 #include "store_test_support.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {
@@ -64,7 +64,7 @@ TEST(StoreRoundTrip, RunRowHoldsEveryConfigKeyTyped) {
     EXPECT_TRUE(store.write_run(sweep, run, result));
   }
   EXPECT_EQ(query_text(db, "PRAGMA journal_mode"), "wal");
-  EXPECT_EQ(query_text(db, "SELECT value FROM meta WHERE key = 'schema_version'"), "1");
+  EXPECT_EQ(query_text(db, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
   EXPECT_EQ(query_int(db, "SELECT run_id FROM runs"), 6);
   EXPECT_EQ(query_int(db, "SELECT run_index FROM runs"), 5);
   EXPECT_EQ(query_int(db, "SELECT cell_index FROM runs"), 2);
@@ -217,6 +217,51 @@ TEST(StoreRoundTrip, RejectsFilesThatAreNotStores) {
   EXPECT_THROW(ResultStore store(old_db), StoreError);
 }
 
+TEST(StoreRoundTrip, TimeSeriesRowsPerSampleWithTheAlgorithmsStateColumns) {
+  ScratchDir dir;
+  const std::string db = dir.file("store.sqlite");
+  const SweepSpec spec = parse_sweep_text(kSweep, "rt.toml");
+  const SweepRun run = sweep_run(spec, 5);
+  RunResult result = sample_result(run.config.run.seed);
+  result.timeseries.every_s = 5.0;
+  result.timeseries.state_names = {"departing", "searching", "returning", "surveying"};
+  result.timeseries.samples = {{0.0, 0, 0, 0, 0, 0, 0, 0, {3, 0, 0, 0}},
+                               {5.0, 2, 1, 1, 2, 0, 0, 0, {0, 2, 1, 0}},
+                               {10.0, 3, 2, 1, 1, 0, 0, 0, {0, 1, 1, 1}},
+                               {12.5, 3, 2, 1, 1, 0, 0, 0, {0, 1, 2, 0}}};
+  {
+    ResultStore store(db);
+    const StoredSweep sweep = store.add_sweep(make_sweep_record(spec));
+    EXPECT_TRUE(store.write_run(sweep, run, result));
+  }
+  EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM timeseries WHERE run_id = 6"), 4);
+  EXPECT_EQ(query_text(db, "SELECT time_s FROM timeseries WHERE time_s > 10"), "12.5");
+  EXPECT_EQ(query_int(db, "SELECT collected FROM timeseries WHERE time_s = 5"), 1);
+  EXPECT_EQ(query_int(db, "SELECT robots_searching FROM timeseries WHERE time_s = 5"), 2);
+  EXPECT_EQ(query_int(db, "SELECT robots_returning FROM timeseries WHERE time_s = 12.5"), 2);
+  // States of other algorithms are NULL, not 0.
+  EXPECT_EQ(query_text(db, "SELECT robots_spiralling FROM timeseries WHERE time_s = 5"), "NULL");
+  EXPECT_EQ(query_text(db, "SELECT robots_to_cell FROM timeseries WHERE time_s = 5"), "NULL");
+}
+
+TEST(StoreRoundTrip, AVersionOneStoreIsUpgradedWithATimeSeriesTable) {
+  ScratchDir dir;
+  const std::string db = dir.file("v1.sqlite");
+  { ResultStore store(db); }
+  {
+    SqliteDb raw(db, SqliteDb::Mode::kReadWriteCreate);
+    raw.exec("DROP TABLE timeseries; UPDATE meta SET value = '1' WHERE key = 'schema_version'");
+  }
+  { ResultStore store(db); }
+  EXPECT_EQ(query_text(db, "SELECT value FROM meta WHERE key = 'schema_version'"), "2");
+  EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM sqlite_master WHERE name = 'timeseries'"), 1);
+  {
+    SqliteDb raw(db, SqliteDb::Mode::kReadWriteCreate);
+    raw.exec("UPDATE meta SET value = '3' WHERE key = 'schema_version'");
+  }
+  EXPECT_THROW(ResultStore store(db), StoreError);  // a newer store is refused
+}
+
 /// Every table and column of docs/store-schema.md exists in a store, with the same type.
 TEST(StoreRoundTrip, SchemaMatchesTheDocument) {
   const std::string doc = testing_support::read_text(SF_SOURCE_DIR "/docs/store-schema.md");
@@ -247,7 +292,8 @@ TEST(StoreRoundTrip, SchemaMatchesTheDocument) {
       EXPECT_TRUE(ours.count(column)) << table << "." << column.first << " " << column.second;
     }
   }
-  EXPECT_EQ(table_count, 7);  // meta, sweeps, runs, milestones, pickups, deliveries, claims
+  // meta, sweeps, runs, milestones, pickups, deliveries, claims, builds, run_builds, timeseries
+  EXPECT_EQ(table_count, 10);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "experiment/store_sqlite.h"
+#include "store/store_sqlite.h"
 
 namespace sf::testing_support {
 

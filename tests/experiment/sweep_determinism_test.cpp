@@ -3,11 +3,11 @@
 
 #include <string>
 
-#include "experiment/export.h"
-#include "experiment/sweep.h"
-#include "experiment/sweep_command.h"
+#include "cli/sweep_command.h"
 #include "sim/simulation.h"
+#include "store/export.h"
 #include "store_test_support.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {

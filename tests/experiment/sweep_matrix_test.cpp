@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/hash.h"
-#include "experiment/sweep.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {
@@ -56,7 +56,7 @@ TEST(SweepMatrix, CellMajorReplicateMinorFirstAxisOutermost) {
   EXPECT_EQ(last.cell_index, 11);
   EXPECT_EQ(last.replicate, 3);
   EXPECT_EQ(last.config.resources.count, 8);
-  EXPECT_EQ(last.config.swarm.algorithm, Algorithm::kArpc);
+  EXPECT_EQ(last.config.swarm.algorithm, algorithm_index("arpc"));
   EXPECT_EQ(last.config.resources.distribution, Distribution::kClustered);
   EXPECT_DOUBLE_EQ(last.config.arena.size_m, 6.0);  // base value kept
   EXPECT_EQ(last.config.run.seed, run_seed(spec, 11, 3));

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/sweep.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {
@@ -47,6 +47,32 @@ TEST(SweepParse, ReadsBaseSweepTableAndAxesInFileOrder) {
   EXPECT_EQ(spec.cell_count(), 12);
   EXPECT_EQ(spec.run_count(), 36);
   EXPECT_EQ(spec.file_text, kGoodSweep);
+}
+
+TEST(SweepParse, TimeSeriesIntervalIsAnOutputSettingOutsideTheHash) {
+  const SweepSpec plain = parse_sweep_text(kGoodSweep, "good.toml");
+  EXPECT_EQ(plain.timeseries_every_s, kDefaultTimeSeriesEvery_s);
+  std::string text(kGoodSweep);
+  const std::string off =
+      text.replace(text.find("replicates = 3"), 14, "replicates = 3\ntimeseries_every_s = 0");
+  const SweepSpec none = parse_sweep_text(off, "good.toml");
+  EXPECT_EQ(none.timeseries_every_s, 0.0);
+  EXPECT_EQ(sweep_hash(none), sweep_hash(plain));  // resumable with another interval
+  std::string every(kGoodSweep);
+  every.replace(every.find("replicates = 3"), 14, "replicates = 3\ntimeseries_every_s = 2.5");
+  EXPECT_EQ(parse_sweep_text(every, "good.toml").timeseries_every_s, 2.5);
+  for (const char* bad : {"-1", "\"10\"", "1e9"}) {
+    std::string wrong(kGoodSweep);
+    wrong.replace(wrong.find("replicates = 3"), 14,
+                  std::string("replicates = 3\ntimeseries_every_s = ") + bad);
+    try {
+      parse_sweep_text(wrong, "good.toml");
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("sweep.timeseries_every_s"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(SweepParse, NameDefaultsToFileStemAndUnquotedAxisKeysWork) {
@@ -112,6 +138,19 @@ const std::string kNotAList = sweep_with_axes("\"resources.count\" = 16\n");
 const std::string kDuplicate = sweep_with_axes("\"resources.count\" = [16, 32, 16]\n");
 const std::string kSeedAxis = sweep_with_axes("\"run.seed\" = [1, 2]\n");
 const std::string kNestedList = sweep_with_axes("\"resources.count\" = [[1], [2]]\n");
+const std::string kRangeNoTo = sweep_with_axes("\"resources.count\" = { from = 8 }\n");
+const std::string kRangeZeroStep =
+    sweep_with_axes("\"resources.count\" = { from = 8, to = 16, step = 0 }\n");
+const std::string kRangeBackwards = sweep_with_axes("\"resources.count\" = { from = 8, to = 4 }\n");
+const std::string kRangeRealStep =
+    sweep_with_axes("\"resources.count\" = { from = 8, to = 16, step = 0.5 }\n");
+const std::string kRangeUnknownKey =
+    sweep_with_axes("\"resources.count\" = { from = 8, stop = 16 }\n");
+const std::string kRangeChoice = sweep_with_axes("\"swarm.algorithm\" = { from = 1, to = 2 }\n");
+const std::string kRangeTooLong =
+    sweep_with_axes("\"resources.count\" = { from = 1, to = 900000000000 }\n");
+const std::string kRangeOutOfRange = sweep_with_axes("\"arena.size_m\" = { from = 0, to = 4 }\n");
+const std::string kRangeSeed = sweep_with_axes("\"run.seed\" = { from = 1, to = 4 }\n");
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, SweepParseErrors,
@@ -157,6 +196,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"axis duplicate", kDuplicate.c_str(), {"bad.toml:4", "twice"}},
         BadSweep{"axis run.seed", kSeedAxis.c_str(), {"bad.toml:4", "run.seed"}},
         BadSweep{"axis nested list", kNestedList.c_str(), {"bad.toml:4", "resources.count"}},
+        BadSweep{"range without to", kRangeNoTo.c_str(), {"bad.toml:4", "'from' and 'to'"}},
+        BadSweep{"range step zero", kRangeZeroStep.c_str(), {"bad.toml:4", "step > 0"}},
+        BadSweep{"range backwards", kRangeBackwards.c_str(), {"bad.toml:4", "to >= from"}},
+        BadSweep{"range real step of an integer key",
+                 kRangeRealStep.c_str(),
+                 {"bad.toml:4", "'step': expected an integer"}},
+        BadSweep{"range unknown key", kRangeUnknownKey.c_str(), {"bad.toml:4", "'stop'"}},
+        BadSweep{"range of a choice", kRangeChoice.c_str(), {"bad.toml:4", "numeric key"}},
+        BadSweep{
+            "range too long", kRangeTooLong.c_str(), {"bad.toml:4", "limit of 100000 per axis"}},
+        BadSweep{"range value out of range", kRangeOutOfRange.c_str(), {"arena.size_m"}},
+        BadSweep{"range run.seed", kRangeSeed.c_str(), {"bad.toml:4", "run.seed"}},
         BadSweep{"syntax error", "[sweep]\nreplicates = = 2\n", {"bad.toml:2", "syntax"}}),
     [](const auto& info) {
       std::string name = info.param.label;
@@ -164,6 +215,33 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+TEST(SweepParse, RangesAreTheListsTheyStandFor) {
+  const std::string ranged = sweep_with_axes(
+      "\"swarm.robots\" = { from = 8, to = 16, step = 2 }\n"
+      "arena = { size_m = { from = 4.1, to = 4.3, step = 0.1 } }\n"
+      "\"resources.count\" = { from = 3, to = 4 }\n");
+  const std::string listed = sweep_with_axes(
+      "\"swarm.robots\" = [8, 10, 12, 14, 16]\n"
+      "\"arena.size_m\" = [4.1, 4.2, 4.3]\n"
+      "\"resources.count\" = [3, 4]\n");
+  const SweepSpec a = parse_sweep_text(ranged, "a.toml");
+  const SweepSpec b = parse_sweep_text(listed, "a.toml");
+  ASSERT_EQ(a.axes.size(), 3u);
+  EXPECT_EQ(a.axes[0].key, "swarm.robots");
+  EXPECT_EQ(a.axes[0].texts, (std::vector<std::string>{"8", "10", "12", "14", "16"}));
+  EXPECT_EQ(a.axes[1].key, "arena.size_m");
+  EXPECT_EQ(a.axes[1].texts, b.axes[1].texts);
+  EXPECT_EQ(a.axes[1].texts.size(), 3u);
+  EXPECT_EQ(a.axes[2].texts, (std::vector<std::string>{"3", "4"}));
+  // The same sweep: same hash, same seeds.
+  EXPECT_EQ(sweep_hash(a), sweep_hash(b));
+  EXPECT_EQ(run_seed(a, 7, 1), run_seed(b, 7, 1));
+  // A range whose step does not reach `to` stops before it.
+  const SweepSpec c = parse_sweep_text(
+      sweep_with_axes("\"swarm.robots\" = { from = 1, to = 6, step = 2 }\n"), "c.toml");
+  EXPECT_EQ(c.axes[0].texts, (std::vector<std::string>{"1", "3", "5"}));
+}
 
 TEST(SweepParse, InvalidCellIsReportedWithItsValues) {
   // Every value alone is in range, but 100000 resources do not fit a 14 m arena.

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "experiment/export.h"
-#include "experiment/store_sqlite.h"
-#include "experiment/sweep_command.h"
+#include "cli/sweep_command.h"
+#include "store/export.h"
+#include "store/store_sqlite.h"
 #include "store_test_support.h"
 
 namespace sf {

@@ -3,15 +3,17 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
-#include "experiment/progress.h"
-#include "experiment/runner.h"
-#include "experiment/sweep.h"
 #include "sim/simulation.h"
+#include "sweep/progress.h"
+#include "sweep/runner.h"
+#include "sweep/sweep.h"
 
 namespace sf {
 namespace {
@@ -173,6 +175,44 @@ TEST(SweepProgress, DurationsAndPlainLines) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 6) << text;
   EXPECT_NE(text.find("demo: 10/10 runs (100%), 1 failed"), std::string::npos) << text;
   EXPECT_EQ(text.find('\r'), std::string::npos);
+  EXPECT_NE(text.find("runs/s, elapsed "), std::string::npos) << text;
+  EXPECT_NE(text.find("demo: 5/10 runs (50%)"), std::string::npos) << text;
+}
+
+TEST(SweepProgress, HundredPercentOnlyWhenEveryRunIsStored) {
+  EXPECT_EQ(progress_percent(0, 1000), 0);
+  EXPECT_EQ(progress_percent(1, 1000), 0);
+  EXPECT_EQ(progress_percent(995, 1000), 99);
+  EXPECT_EQ(progress_percent(999, 1000), 99);
+  EXPECT_EQ(progress_percent(1000, 1000), 100);
+  EXPECT_EQ(progress_percent(9'999'999, 10'000'000), 99);
+  EXPECT_EQ(progress_percent(0, 0), 100);
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  {
+    Progress progress("big", 1000, 998, ProgressStyle::kBar, out);
+    progress.add_finished(false);
+    progress.message("between");  // the bar is drawn on the next refresh, at most every 100 ms
+    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    progress.refresh();
+    progress.add_finished(false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    progress.refresh();
+  }
+  std::rewind(out);
+  std::string text;
+  for (int c; (c = std::fgetc(out)) != EOF;) text += static_cast<char>(c);
+  std::fclose(out);
+  const std::string full(28, '#');
+  const auto at_999 = text.find("999/1000 runs (99%)");
+  const auto at_1000 = text.find("1000/1000 runs (100%)");
+  ASSERT_NE(at_999, std::string::npos) << text;
+  ASSERT_NE(at_1000, std::string::npos) << text;
+  EXPECT_LT(at_999, at_1000);
+  // The full bar appears only with the last run.
+  EXPECT_GT(text.find("[" + full + "]"), at_999) << text;
+  EXPECT_NE(text.find("[" + full + "] 1000/1000"), std::string::npos) << text;
+  EXPECT_NE(text.find("ETA 0s"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 #   tests/golden/golden.sh update [BIN]   rewrite runs.sha256 and sweep_store.txt from BIN
 # runs.sha256: the SHA-256 of `swarmforage run --json --seed 20251 ARGS` for each line of
 # runs.txt, without its "wall_s" line. sweep_store.txt: every table of the store of
-# `swarmforage sweep sweep.toml` (without wall_s, the commented texts and meta.created_by).
+# `swarmforage sweep sweep.toml` (without wall_s, the commented texts, meta.created_by and the
+# meta build_* keys: these name the build, which golden results must not depend on; the
+# builds and run_builds tables, which say the same per sweep and run, are not listed either).
 # A change that alters results updates these files in the same commit and says why
 # (tests/golden/README.md).
 set -euo pipefail
@@ -38,7 +40,8 @@ import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 tables = [("meta", "key"), ("sweeps", "sweep_id"), ("runs", "run_id"),
           ("milestones", "run_id, kind, fraction"), ("pickups", "run_id, idx"),
-          ("deliveries", "run_id, idx"), ("claims", "sweep_id, run_index")]
+          ("deliveries", "run_id, idx"), ("timeseries", "run_id, time_s"),
+          ("claims", "sweep_id, run_index")]
 print("# The store of `swarmforage sweep tests/golden/sweep.toml`, without wall_s,")
 print("# sweeps.base_config, sweeps.file_text, the runs' configuration columns (config_hash")
 print("# covers them) and meta.created_by.")
@@ -53,7 +56,7 @@ for table, order in tables:
             and not (table == "runs" and "." in n)]
     print(f"== {table}", [names[i] for i in keep])
     for row in cursor:
-        if table == "meta" and row[0] == "created_by":
+        if table == "meta" and (row[0] == "created_by" or row[0].startswith("build_")):
             continue
         print(repr([row[i] for i in keep]))
 PY

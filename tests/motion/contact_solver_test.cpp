@@ -104,5 +104,17 @@ TEST(ContactSolver, ImpulsesPersistAcrossTicksForTheWarmStart) {
   EXPECT_EQ(s.solver.touching(), 0u);
 }
 
+TEST(ContactSolver, AContactDoesNotOutliveATickWithoutTheSolver) {
+  // Two robots touch and part; many ticks later they meet again: the warm start must not
+  // reuse the impulse of the first contact (chipmunk drops an arbiter within a few steps).
+  Scene s;
+  s.add({0, 0}, {kSpeed, 0});
+  s.add({2 * kR - 0.0001, 0}, {0, 0});
+  s.run(2);
+  ASSERT_EQ(s.solver.touching(), 1u);
+  s.solver.skip_tick();
+  EXPECT_EQ(s.solver.touching(), 0u);
+}
+
 }  // namespace
 }  // namespace sf

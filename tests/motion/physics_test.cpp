@@ -82,6 +82,23 @@ TEST(Physics, Dynamics2dMovesTheFirstStepOfATickWithTheLastTicksVelocity) {
                std::invalid_argument);
 }
 
+TEST(Physics, TheDriveModelCheckRefusesTickRatesTheTableCannotModel) {
+  // 15 N on 1.68 kg reaches 0.16 m/s in 0.0179 s: a tick may not be shorter (the table assumes
+  // a drive settles within its tick), so 54 tps is the most, and the ideal drive has no limit.
+  MotionParams p;
+  EXPECT_FALSE(drive_model_problem(p, 16));
+  EXPECT_FALSE(drive_model_problem(p, 54));
+  const auto problem = drive_model_problem(p, 56);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->find("'motion.drive_max_force_n' / 'run.ticks_per_second'"),
+            std::string::npos);
+  EXPECT_NE(problem->find("at most 54 ticks per second"), std::string::npos);
+  p.drive_max_force_n = 60.0;
+  EXPECT_FALSE(drive_model_problem(p, 56));
+  p.drive_model = DriveModel::kIdeal;
+  EXPECT_FALSE(drive_model_problem(p, 1000));
+}
+
 TEST(Physics, ContactsSeparateOverlappingRobotsAndKeepThemInside) {
   Rng rng(3);
   std::vector<Vec2> p;

@@ -1,14 +1,14 @@
 // Whole runs on tiny configurations: outcomes, determinism, and seed sensitivity.
 #include <gtest/gtest.h>
 
-#include "experiment/config.h"
-#include "experiment/result_json.h"
+#include "config/config.h"
+#include "config/result_json.h"
 #include "sim/simulation.h"
 
 namespace sf {
 namespace {
 
-SimConfig small_arena(Algorithm algorithm) {
+SimConfig small_arena(int algorithm) {
   SimConfig c;
   c.swarm.algorithm = algorithm;
   c.swarm.robots = 6;
@@ -20,7 +20,7 @@ SimConfig small_arena(Algorithm algorithm) {
 }
 
 TEST(Scenario, CpfaCollectsEveryResourceOfASmallArena) {
-  const RunResult r = simulate(small_arena(Algorithm::kCpfa));
+  const RunResult r = simulate(small_arena(algorithm_index("cpfa")));
   EXPECT_EQ(r.collected, 12);
   EXPECT_EQ(r.picked_up, 12);
   ASSERT_TRUE(r.completion_s.has_value());
@@ -31,7 +31,7 @@ TEST(Scenario, CpfaCollectsEveryResourceOfASmallArena) {
 }
 
 TEST(Scenario, LastPickupEndConditionStopsAtTheLastPickup) {
-  SimConfig c = small_arena(Algorithm::kCpfa);
+  SimConfig c = small_arena(algorithm_index("cpfa"));
   c.run.end_condition = EndCondition::kLastPickup;
   const RunResult r = simulate(c);
   EXPECT_EQ(r.picked_up, 12);
@@ -40,7 +40,7 @@ TEST(Scenario, LastPickupEndConditionStopsAtTheLastPickup) {
 }
 
 TEST(Scenario, SameSeedGivesIdenticalResultsDifferentSeedsDiffer) {
-  SimConfig c = small_arena(Algorithm::kCpfa);
+  SimConfig c = small_arena(algorithm_index("cpfa"));
   const std::string a = run_result_json(c, simulate(c));
   const std::string b = run_result_json(c, simulate(c));
   EXPECT_EQ(a, b);
@@ -49,7 +49,7 @@ TEST(Scenario, SameSeedGivesIdenticalResultsDifferentSeedsDiffer) {
 }
 
 TEST(Scenario, TimeLimitEndsTheRun) {
-  SimConfig c = small_arena(Algorithm::kCpfa);
+  SimConfig c = small_arena(algorithm_index("cpfa"));
   c.run.max_time_s = 30.0;
   const RunResult r = simulate(c);
   EXPECT_DOUBLE_EQ(r.sim_time_s, 30.0);

@@ -38,8 +38,7 @@ TEST(StateTicks, ExtrasNameEveryStateWithUnderscores) {
 }
 
 TEST(StateTicks, EveryAlgorithmsStateTimesAddUpToRobotsTimesTicks) {
-  for (const Algorithm a :
-       {Algorithm::kCpfa, Algorithm::kGpfa, Algorithm::kArpc, Algorithm::kDdsa}) {
+  for (int a = 0; a < static_cast<int>(Registry::size); ++a) {
     SimConfig c;
     c.swarm.algorithm = a;
     c.swarm.robots = 6;
@@ -53,8 +52,9 @@ TEST(StateTicks, EveryAlgorithmsStateTimesAddUpToRobotsTimesTicks) {
     std::map<std::string, double> extras(r.extras.begin(), r.extras.end());
     for (const auto& [name, value] : r.extras)
       if (name.rfind("robot_ticks_", 0) == 0) total += value, ++states;
-    EXPECT_GE(states, 4) << kAlgorithmNames[static_cast<int>(a)];
-    EXPECT_EQ(total, 6.0 * static_cast<double>(r.ticks)) << kAlgorithmNames[static_cast<int>(a)];
+    EXPECT_GE(states, 4) << Registry::names[static_cast<std::size_t>(a)];
+    EXPECT_EQ(total, 6.0 * static_cast<double>(r.ticks))
+        << Registry::names[static_cast<std::size_t>(a)];
     EXPECT_TRUE(extras.count("contact_robot_s"));
     EXPECT_TRUE(extras.count("carry_median_s"));
   }

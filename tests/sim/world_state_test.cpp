@@ -14,12 +14,12 @@ namespace sf {
 namespace {
 
 /// Gives some robots a new random target (same draws for every world given the same rng).
-void retarget_some(WorldState& world, const MoverConstants& mover, Rng& rng) {
+void retarget_some(WorldState& world, Rng& rng) {
   for (std::uint32_t i = 0; i < world.robot_count(); ++i) {
     if (rng.uniform01() > 0.02) continue;
     Command command;
     command.go_to({rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)}, rng.below(2) == 0);
-    world.apply(i, command, mover);
+    world.apply(i, command);
   }
 }
 
@@ -31,9 +31,7 @@ TEST(WorldState, BatchedMoversEqualThePerRobotLoop) {
   config.arena.size_m = 6.0;
   config.resources.count = 4;
   WorldState batched(config), reference(config);
-  const MoverConstants mover =
-      make_mover_constants(config.motion, static_cast<double>(config.run.ticks_per_second),
-                           config.arena.forage_half_m());
+  const MoverConstants& mover = batched.mover();
   Rng targets_a(5), targets_b(5);
   std::int64_t avoidance = 0;
   for (int tick = 0; tick < 3000; ++tick) {
@@ -41,9 +39,9 @@ TEST(WorldState, BatchedMoversEqualThePerRobotLoop) {
       world->advance_clock();
       world->move_robots();
     }
-    retarget_some(batched, mover, targets_a);
-    retarget_some(reference, mover, targets_b);
-    batched.step_movers(mover);
+    retarget_some(batched, targets_a);
+    retarget_some(reference, targets_b);
+    batched.step_movers();
     for (std::uint32_t i = 0; i < reference.robot_count(); ++i) {
       mover_step(reference.movers[i], mover, reference.positions[i], reference.headings_rad[i],
                  reference.proximity(i));

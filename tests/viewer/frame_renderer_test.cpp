@@ -10,6 +10,7 @@
 #include <iterator>
 #include <memory>
 
+#include "controllers/arpc/arpc_nest.h"
 #include "viewer/recorder.h"
 
 namespace sf {
@@ -17,19 +18,27 @@ namespace {
 
 constexpr int kSize = 400;
 
-/// One recorded sample of a hand-built ARPC scene in a 10 x 10 m arena.
+/// One recorded sample of a hand-built scene with ARPC's layers in a 10 x 10 m arena.
 struct Scene {
   std::vector<std::uint8_t> bytes;
   Scene() {
-    SceneInfo info{
-        10.0, 0.25, 0.085, 16.0, "arpc", {"departing", "searching"}, {{-3, -3}, {4, -4}}};
+    SceneInfo info{10.0,
+                   0.25,
+                   0.085,
+                   16.0,
+                   "arpc",
+                   {"departing", "searching"},
+                   {kArpcLayers.begin(), kArpcLayers.end()},
+                   {{-3, -3}, {4, -4}}};
     Snapshot s;
     s.tick = 160;
     s.robots = {{{-2, 3}, 0.0, 1, true, true, {1, 1}}, {{3, -2}, 1.0, 0, false, false, {}}};
-    s.repulsive_points = {{0, {-4, 4}}, {0, {-4.2, 4}}};
-    s.singletons = {{-4, -1}};
-    s.clusters = {{1, {2, 2}, 1.0, 7, {{2.3, 2.1}, {1.8, 1.7}}}};
-    s.pheromones = {{{4, 4}, 0.8}};
+    s.layers.resize(kArpcLayers.size());
+    s.layers[kArpcRepulsive].points = {{{-4, 4}}, {{-4.2, 4}}};
+    s.layers[kArpcSingletons].points = {{{-4, -1}}};
+    s.layers[kArpcClusters].circles = {{1, {2, 2}, 1.0, 7}};
+    s.layers[kArpcMembers].points = {{{2.3, 2.1}}, {{1.8, 1.7}}};
+    s.layers[kArpcPheromones].points = {{{4, 4}, 0.8}};
     Recorder rec(8);
     rec.on_start(info);
     rec.on_sample(s);
@@ -56,7 +65,7 @@ struct Rendered {
   }
 };
 
-Rendered render(const Scene& scene, LayerSet layers, int selected = -1) {
+Rendered render(const Scene& scene, const HiddenLayers& hidden, int selected = -1) {
   RecordingReader reader(scene.bytes);
   RecSample state;
   EXPECT_TRUE(reader.next(state));
@@ -65,7 +74,7 @@ Rendered render(const Scene& scene, LayerSet layers, int selected = -1) {
   Rendered out;
   out.surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kSize, kSize));
   cairo_t* cr = cairo_create(out.surface.get());
-  draw_frame(cr, FrameInput{reader.scene(), state, trails, reader.events(), layers, selected},
+  draw_frame(cr, FrameInput{reader.scene(), state, trails, reader.events(), hidden, selected},
              kSize);
   cairo_destroy(cr);
   return out;
@@ -89,10 +98,10 @@ std::uint32_t big_endian_u32(const std::string& s, std::size_t at) {
 TEST(FrameRenderer, UsesTheFigureColours) {
   const Scene scene;
   const RecScene header = RecordingReader(scene.bytes).scene();
-  const Rendered all = render(scene, default_layers());
+  const Rendered all = render(scene, {});
   // Cluster member point: green; repulsive point: yellow; remaining resource: near black.
-  EXPECT_LT(color_distance(all.at(2.3, 2.1, header), parse_hex(color_hex("member"))), 0.15);
-  EXPECT_LT(color_distance(all.at(-4, 4, header), parse_hex(color_hex("repulsive"))), 0.15);
+  EXPECT_LT(color_distance(all.at(2.3, 2.1, header), parse_hex("#1d9a36")), 0.15);
+  EXPECT_LT(color_distance(all.at(-4, 4, header), parse_hex("#f2c200")), 0.15);
   EXPECT_LT(color_distance(all.at(-3, -3, header), parse_hex(color_hex("resource"))), 0.15);
   // Inside the cluster disc (away from its points and label) the floor is tinted magenta.
   const Rgb inside = all.at(2.0, 1.3, header), floor = parse_hex(color_hex("floor"));
@@ -105,12 +114,14 @@ TEST(FrameRenderer, UsesTheFigureColours) {
 TEST(FrameRenderer, HidingALayerRemovesIt) {
   const Scene scene;
   const RecScene header = RecordingReader(scene.bytes).scene();
-  LayerSet layers = default_layers();
-  hide_layers(layers, "clusters,members");
+  const std::vector<std::string_view> known = {"clusters", "members"};
+  HiddenLayers layers;
+  layers.hide("clusters,members", known);
   const Rendered hidden = render(scene, layers);
   EXPECT_LT(color_distance(hidden.at(2.0, 1.3, header), parse_hex(color_hex("floor"))), 0.02);
   EXPECT_LT(color_distance(hidden.at(2.3, 2.1, header), parse_hex(color_hex("floor"))), 0.02);
-  EXPECT_THROW(hide_layers(layers, "clusters,nope"), std::invalid_argument);
+  EXPECT_THROW(layers.hide("clusters,nope", known), std::invalid_argument);
+  EXPECT_NO_THROW(layers.hide("trails,robots", known));  // the viewer's own
 }
 
 TEST(FrameRenderer, WritesValidPngAndSvg) {
@@ -120,7 +131,7 @@ TEST(FrameRenderer, WritesValidPngAndSvg) {
   ASSERT_TRUE(reader.next(state));
   TrailHistory trails(4);
   trails.push(state);
-  const FrameInput input{reader.scene(), state, trails, reader.events(), default_layers(), 0};
+  const FrameInput input{reader.scene(), state, trails, reader.events(), {}, 0};
   const auto dir = std::filesystem::path(testing::TempDir()) / "sf_frame_test";
   std::filesystem::create_directories(dir);
   write_frame_png((dir / "f.png").string(), input, 321);

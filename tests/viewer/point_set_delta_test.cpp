@@ -64,7 +64,7 @@ TEST(PointSetDelta, ReaderRejectsOutOfRangeRemovals) {
   out.varint(5);  // index 5 in a list of 3
   out.varint(0);
   ByteReader in(out.bytes());
-  EXPECT_THROW(read_delta<QPoint>(in, 3), RecordingError);
+  EXPECT_THROW(read_delta<QPoint>(in, 3), DecodeError);
 }
 
 TEST(ByteIo, VarintsAndZigzagRoundTrip) {
@@ -81,7 +81,7 @@ TEST(ByteIo, VarintsAndZigzagRoundTrip) {
   EXPECT_EQ(in.f64(), -2.5);
   EXPECT_EQ(in.str(), "héllo");
   EXPECT_TRUE(in.at_end());
-  EXPECT_THROW(in.u8(), RecordingError);
+  EXPECT_THROW(in.u8(), DecodeError);
   ByteWriter small;
   small.zigzag(-3);
   EXPECT_EQ(small.size(), 1u);  // small magnitudes take one byte

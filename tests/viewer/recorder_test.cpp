@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include "synthetic_run.h"
@@ -35,12 +36,17 @@ Recorded record(const SyntheticRunParams& p, bool keep_originals = true) {
   SyntheticRun run(p);
   Recorder recorder(p.every_ticks);
   Recorded out;
+  RecScene scene;
   test::play(
-      run, p.every_ticks, [&](const SceneInfo& s) { recorder.on_start(s), out.scene = s; },
+      run, p.every_ticks,
+      [&](const SceneInfo& s) {
+        recorder.on_start(s), out.scene = s;
+        scene = quantise_scene(s, p.every_ticks);
+      },
       [&](const Snapshot& s) {
         recorder.on_sample(s);
         if (!keep_originals) return;
-        out.expected.push_back(quantise_snapshot(s, kPositionQuantum_m));
+        out.expected.push_back(quantise_snapshot(s, scene));
         out.originals.push_back(s);
       });
   out.events = run.events();
@@ -52,20 +58,18 @@ Recorded record(const SyntheticRunParams& p, bool keep_originals = true) {
 void expect_same_state(const RecSample& want, const RecSample& got) {
   EXPECT_EQ(want.tick, got.tick);
   EXPECT_EQ(want.robots, got.robots);
-  EXPECT_EQ(want.pheromones, got.pheromones);
-  EXPECT_EQ(sorted(want.repulsive), sorted(got.repulsive));
-  EXPECT_EQ(sorted(want.singletons), sorted(got.singletons));
-  ASSERT_EQ(want.clusters.size(), got.clusters.size());
-  for (std::size_t i = 0; i < want.clusters.size(); ++i) {
-    const RecCluster &a = want.clusters[i], &b = got.clusters[i];
-    EXPECT_EQ(a.id, b.id);
-    EXPECT_EQ(a.center, b.center);
-    EXPECT_EQ(a.radius, b.radius);
-    EXPECT_EQ(a.visits, b.visits);
-    EXPECT_EQ(sorted(a.members), sorted(b.members));
+  ASSERT_EQ(want.layers.size(), got.layers.size());
+  for (std::size_t k = 0; k < want.layers.size(); ++k) {
+    const RecLayer &a = want.layers[k], &b = got.layers[k];
+    if (test::kSyntheticLayers[k].kind == LayerKind::kWaypoints) {
+      EXPECT_EQ(a.points, b.points) << k;  // a list, in order
+    } else {
+      EXPECT_EQ(sorted(a.points), sorted(b.points)) << k;  // a multiset
+    }
+    EXPECT_EQ(a.circles, b.circles) << k;
+    EXPECT_TRUE(a.grid.same_geometry(b.grid)) << k;
+    EXPECT_EQ(a.grid.counts, b.grid.counts) << k;
   }
-  EXPECT_TRUE(want.grid.same_geometry(got.grid));
-  EXPECT_EQ(want.grid.visits, got.grid.visits);
 }
 
 TEST(Recorder, RoundTripReproducesEverySampleAndEvent) {
@@ -78,6 +82,16 @@ TEST(Recorder, RoundTripReproducesEverySampleAndEvent) {
   EXPECT_EQ(reader.scene().sample_every_ticks, p.every_ticks);
   EXPECT_EQ(reader.scene().algorithm, "arpc");
   EXPECT_EQ(reader.scene().state_names.size(), r.scene.state_names.size());
+  ASSERT_EQ(reader.scene().layers.size(), std::size(test::kSyntheticLayers));
+  for (std::size_t k = 0; k < reader.scene().layers.size(); ++k) {
+    const RecLayerSpec& got = reader.scene().layers[k];
+    const LayerSpec& want = test::kSyntheticLayers[k];
+    EXPECT_EQ(got.key, want.key);
+    EXPECT_EQ(got.label, want.label);
+    EXPECT_EQ(got.kind, want.kind);
+    EXPECT_EQ(got.color, want.color);
+    EXPECT_EQ(got.edge_color, want.edge_color);
+  }
   EXPECT_EQ(reader.scene().robot_count, p.robots);
   ASSERT_EQ(reader.scene().resources.size(), r.scene.resources.size());
   ASSERT_EQ(reader.sample_count(), r.expected.size());
@@ -90,7 +104,7 @@ TEST(Recorder, RoundTripReproducesEverySampleAndEvent) {
   std::size_t n = 0, with_clusters = 0;
   while (reader.next(state)) {
     expect_same_state(r.expected[n], state);
-    with_clusters += !state.clusters.empty();
+    with_clusters += !state.layers[test::kClusters].circles.empty();
     ++n;
   }
   EXPECT_EQ(n, r.expected.size());
@@ -119,12 +133,16 @@ TEST(Recorder, QuantisationErrorIsBounded) {
                   tol * std::sqrt(2.0));
       }
     }
-    for (std::size_t k = 0; k < o.pheromones.size(); ++k) {
-      EXPECT_LE(std::abs(state.pheromones[k].weight / 255.0 - o.pheromones[k].weight),
-                0.5 / 255 + 1e-12);
+    const auto& pheromones = o.layers[test::kPheromones].points;
+    for (std::size_t k = 0; k < pheromones.size(); ++k) {
+      EXPECT_LE(
+          std::abs(state.layers[test::kPheromones].points[k].weight / 255.0 - pheromones[k].weight),
+          0.5 / 255 + 1e-12);
     }
-    for (std::size_t k = 0; k < o.clusters.size(); ++k) {
-      EXPECT_LE(std::abs(state.clusters[k].radius * q - o.clusters[k].radius_m), tol);
+    const auto& circles = o.layers[test::kClusters].circles;
+    for (std::size_t k = 0; k < circles.size(); ++k) {
+      EXPECT_LE(std::abs(state.layers[test::kClusters].circles[k].radius * q - circles[k].radius_m),
+                tol);
     }
   }
 }
@@ -147,21 +165,21 @@ TEST(Recorder, UnchangedLayersCostNothingPerSample) {
   p.duration_s = 100;
   SyntheticRun run(p);
   Recorder with_layers(p.every_ticks), bare(p.every_ticks);
-  ClusterSnapshot big{1, {1, 1}, 2.0, 3, std::vector<Vec2>(500, Vec2{1, 2})};
+  const std::vector<LayerPoint> members(500, LayerPoint{{1, 2}});
   test::play(
       run, p.every_ticks, [&](const SceneInfo& s) { with_layers.on_start(s), bare.on_start(s); },
       [&](const Snapshot& s) {
         Snapshot plain = s;
-        plain.repulsive_points.clear(), plain.singletons.clear(), plain.clusters.clear();
-        plain.pheromones.clear(), plain.visit_grid = {};
+        plain.layers.assign(s.layers.size(), Layer{});
         bare.on_sample(plain);
-        plain.clusters = {big};
+        plain.layers[test::kClusters].circles = {{1, {1, 1}, 2.0, 3}};
+        plain.layers[test::kMembers].points = members;
         with_layers.on_sample(plain);
       });
   with_layers.finish({});
   bare.finish({});
-  // One full copy of the cluster (500 members at <= 4 bytes + header) and nothing after.
-  EXPECT_LT(with_layers.bytes().size() - bare.bytes().size(), 2200u);
+  // One full copy of the cluster and its points (500 at <= 5 bytes) and nothing after.
+  EXPECT_LT(with_layers.bytes().size() - bare.bytes().size(), 3000u);
   EXPECT_GT(with_layers.bytes().size() - bare.bytes().size(), 500u);
 }
 
@@ -185,10 +203,10 @@ TEST(Recorder, RejectsCorruptRecordings) {
   Recorded r = record(p, false);
   std::vector<std::uint8_t> bad = r.bytes;
   bad[0] = 'X';
-  EXPECT_THROW(RecordingReader{bad}, RecordingError);
+  EXPECT_THROW(RecordingReader{bad}, DecodeError);
   bad = r.bytes;
   bad[4] = kRecordingVersion + 1;
-  EXPECT_THROW(RecordingReader{bad}, RecordingError);
+  EXPECT_THROW(RecordingReader{bad}, DecodeError);
   bad.assign(r.bytes.begin(), r.bytes.begin() + r.bytes.size() / 2);
   EXPECT_THROW(
       {
@@ -197,7 +215,7 @@ TEST(Recorder, RejectsCorruptRecordings) {
         while (reader.next(state)) {
         }
       },
-      RecordingError);
+      DecodeError);
   EXPECT_THROW(Recorder{0}, std::invalid_argument);
 }
 

@@ -1,12 +1,12 @@
 // A recording that declares absurd sizes (robots, samples, states, list lengths, grid cells)
-// is refused with a RecordingError before anything of that size is allocated: every count is
+// is refused with a DecodeError before anything of that size is allocated: every count is
 // checked against the bytes left, or against a fixed bound (recording_codec.cpp).
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "viewer/byte_io.h"
+#include "core/byte_io.h"
 #include "viewer/point_set_delta.h"
 #include "viewer/recorder.h"
 #include "viewer/recording_codec.h"
@@ -30,14 +30,14 @@ RecScene tiny_scene() {
   return scene;
 }
 
-/// The RecordingError message of reading every sample of `bytes` (empty if none).
+/// The DecodeError message of reading every sample of `bytes` (empty if none).
 std::string error_of(const std::vector<std::uint8_t>& bytes) {
   try {
     RecordingReader reader(bytes);
     RecSample state;
     while (reader.next(state)) {
     }
-  } catch (const RecordingError& e) {
+  } catch (const DecodeError& e) {
     return e.what();
   }
   return "";
@@ -79,7 +79,7 @@ TEST(RecordingLimits, BillionSamplesRefusedByTheHeader) {
   // A few dozen bytes declaring 10^9 samples: refused while reading the header.
   const auto bytes = recording(tiny_scene(), kBillion, sample_with_robots(1, 1));
   ASSERT_LT(bytes.size(), 100u);
-  EXPECT_THROW(RecordingReader{bytes}, RecordingError);
+  EXPECT_THROW(RecordingReader{bytes}, DecodeError);
   EXPECT_NE(error_of(bytes).find("implausible count 1000000000"), std::string::npos)
       << error_of(bytes);
 }
@@ -101,6 +101,7 @@ TEST(RecordingLimits, HeaderListsBoundedByTheBytesLeft) {
   out.varint(8);
   out.str("cpfa");
   out.varint(0);  // no state names
+  out.varint(0);  // no layers
   out.varint(kBillion);
   const std::string resources = error_of(out.bytes());
   EXPECT_NE(resources.find("implausible count 1000000000"), std::string::npos) << resources;
@@ -111,17 +112,41 @@ TEST(RecordingLimits, HeaderListsBoundedByTheBytesLeft) {
   EXPECT_NE(states.find("implausible state count 1000"), std::string::npos) << states;
 }
 
-TEST(RecordingLimits, BillionGridCellsRefused) {
+TEST(RecordingLimits, TooManyLayersAndUnknownKindsRefused) {
+  RecScene scene = tiny_scene();
+  scene.layers.assign(kMaxLayers + 1, RecLayerSpec{"k", "K", LayerKind::kPoints, "#000000", ""});
+  const std::string layers = error_of(recording(scene, 0));
+  EXPECT_NE(layers.find("implausible layer count 33"), std::string::npos) << layers;
+  scene.layers.assign(1, RecLayerSpec{"k", "K", LayerKind::kPoints, "#000000", ""});
+  std::vector<std::uint8_t> bytes = recording(scene, 0);
+  const std::uint8_t points = static_cast<std::uint8_t>(LayerKind::kPoints);
+  // The kind byte follows "\x01k\x01K"; make it unknown.
+  for (std::size_t i = 0; i + 4 < bytes.size(); ++i)
+    if (bytes[i] == 1 && bytes[i + 1] == 'k' && bytes[i + 2] == 1 && bytes[i + 3] == 'K' &&
+        bytes[i + 4] == points)
+      bytes[i + 4] = kLayerKindCount;
+  EXPECT_EQ(error_of(bytes), "bad layer kind 4");
+  // A sample marking a layer the scene does not have.
   ByteWriter body;
   body.varint(8);
   body.varint(0);  // no robots
-  body.u8(kGridChanged);
-  body.u8(1);  // new geometry: 31623 x 31623 cells (10^9)
+  body.varint(2);  // layer 1 changed; the scene has one layer
+  EXPECT_EQ(error_of(recording(scene, 1, body)), "sample changes a layer the scene does not have");
+}
+
+TEST(RecordingLimits, BillionGridCellsRefused) {
+  RecScene scene = tiny_scene();
+  scene.layers = {RecLayerSpec{"heatmap", "Heat", LayerKind::kHeatmap, "#ff7f0e", ""}};
+  ByteWriter body;
+  body.varint(8);
+  body.varint(0);  // no robots
+  body.varint(1);  // layer 0 changed
+  body.u8(1);      // new geometry: 31623 x 31623 cells (10^9)
   body.varint(31623);
   body.varint(31623);
   for (double v : {0.1, 0.0, 0.0}) body.f64(v);
   body.varint(0);
-  EXPECT_EQ(error_of(recording(tiny_scene(), 1, body)), "bad grid");
+  EXPECT_EQ(error_of(recording(scene, 1, body)), "bad grid");
 }
 
 }  // namespace

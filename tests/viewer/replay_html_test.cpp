@@ -51,7 +51,7 @@ TEST(ReplayHtml, PageIsSelfContainedAndEmbedsTheRecording) {
   EXPECT_EQ(page.find("<script src"), std::string::npos);
   EXPECT_EQ(page.find("<link rel=\"stylesheet\""), std::string::npos);
   EXPECT_NE(page.find("ARPC &lt;seed 1&gt; &amp; co"), std::string::npos);
-  EXPECT_NE(page.find("\"repulsive\":\"#f2c200\""), std::string::npos);  // style reaches the JS
+  EXPECT_NE(page.find("\"resource\":\"#1e1e1e\""), std::string::npos);  // style reaches the JS
   EXPECT_NE(page.find("function sfDecodeRecording"), std::string::npos);
   EXPECT_NE(page.find("window.sfViewer"), std::string::npos);
 

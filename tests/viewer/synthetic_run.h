@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <string_view>
 #include <vector>
 
@@ -13,6 +14,16 @@
 #include "sim/snapshot.h"
 
 namespace sf::test {
+
+/// The synthetic run's layers: one of each kind, ARPC's and GPFA's among them.
+enum SyntheticLayer { kHeat, kPheromones, kClusters, kMembers, kSingletons, kRepulsive };
+inline constexpr LayerSpec kSyntheticLayers[] = {
+    {"heatmap", "Visit heat map", LayerKind::kHeatmap, "#ff7f0e", ""},
+    {"pheromones", "Pheromones", LayerKind::kWaypoints, "#1f6fd1", ""},
+    {"clusters", "Clusters", LayerKind::kCircles, "#d61ad6", ""},
+    {"members", "Cluster points", LayerKind::kPoints, "#1d9a36", ""},
+    {"singletons", "Unclustered points", LayerKind::kPoints, "#f2c200", "#8c7000"},
+    {"repulsive", "Recorded points", LayerKind::kPoints, "#f2c200", ""}};
 
 struct SyntheticRunParams {
   double arena_size_m = 14.0;
@@ -39,6 +50,7 @@ class SyntheticRun {
              p.ticks_per_second,
              "arpc",
              {std::begin(kStates), std::end(kStates)},
+             {std::begin(kSyntheticLayers), std::end(kSyntheticLayers)},
              {}};
     for (int i = 0; i < p.resources; ++i)
       info_.resources.push_back({rng_.uniform(-h, h), rng_.uniform(-h, h)});
@@ -59,13 +71,18 @@ class SyntheticRun {
     s.tick = tick;
     s.time_s = t;
     s.robots = robots_;
+    s.layers.resize(std::size(kSyntheticLayers));
     for (std::size_t k = 0; k < memory_.size(); ++k) {
-      for (Vec2 m : memory_[k]) s.repulsive_points.push_back({static_cast<std::int32_t>(k), m});
+      for (Vec2 m : memory_[k])
+        s.layers[kRepulsive].points.push_back({m, 1.0, static_cast<std::int32_t>(k)});
     }
-    s.singletons = singletons_;
-    s.clusters = clusters_;
-    for (const auto& ph : pheromones_) s.pheromones.push_back(ph);
-    if (p_.grid) s.visit_grid = grid_;
+    for (Vec2 p : singletons_) s.layers[kSingletons].points.push_back({p});
+    for (const Cluster& c : clusters_) {
+      s.layers[kClusters].circles.push_back({c.id, c.center, c.radius_m, c.visits});
+      for (Vec2 m : c.members) s.layers[kMembers].points.push_back({m});
+    }
+    s.layers[kPheromones].points = pheromones_;
+    if (p_.grid) s.layers[kHeat].grid = grid_;
     return s;
   }
 
@@ -89,7 +106,7 @@ class SyntheticRun {
       pick_or_deliver(k, t);
     }
     for (auto& ph : pheromones_) ph.weight *= std::exp(-0.01 * dt);
-    std::erase_if(pheromones_, [](const PheromoneSnapshot& ph) { return ph.weight < 0.01; });
+    std::erase_if(pheromones_, [](const LayerPoint& ph) { return ph.weight < 0.01; });
     if (tick % std::llround(5 * p_.ticks_per_second) == 0) cluster();
     if (p_.grid) visit_grid();
   }
@@ -139,7 +156,7 @@ class SyntheticRun {
       r.carrying = false;
       events_.push_back(
           {t, EventKind::kDelivery, static_cast<std::int32_t>(k), carried_[k], r.position});
-      pheromones_.push_back({info_.resources[carried_[k]], 1.0});
+      pheromones_.push_back({info_.resources[carried_[k]], 1.0, 0});
     }
   }
 
@@ -148,12 +165,12 @@ class SyntheticRun {
       grid_.cols = grid_.rows = 28;
       grid_.cell_size_m = p_.arena_size_m / 28;
       grid_.origin = {-p_.arena_size_m / 2, -p_.arena_size_m / 2};
-      grid_.visits.assign(28 * 28, 0);
+      grid_.counts.assign(28 * 28, 0);
     }
     for (const auto& r : robots_) {
       const int c = std::clamp(int((r.position.x - grid_.origin.x) / grid_.cell_size_m), 0, 27);
       const int row = std::clamp(int((r.position.y - grid_.origin.y) / grid_.cell_size_m), 0, 27);
-      grid_.visits[row * 28 + c] += 1;
+      grid_.counts[row * 28 + c] += 1;
     }
   }
 
@@ -163,9 +180,16 @@ class SyntheticRun {
   std::vector<RobotSnapshot> robots_;
   std::vector<std::vector<Vec2>> memory_;
   std::vector<Vec2> singletons_;
-  std::vector<ClusterSnapshot> clusters_;
-  std::vector<PheromoneSnapshot> pheromones_;
-  VisitGridSnapshot grid_;
+  struct Cluster {
+    std::int64_t id;
+    Vec2 center;
+    double radius_m;
+    std::int64_t visits;
+    std::vector<Vec2> members;
+  };
+  std::vector<Cluster> clusters_;
+  std::vector<LayerPoint> pheromones_;
+  LayerGrid grid_;
   std::vector<ResourceEvent> events_;
   std::vector<std::int32_t> carried_;
   std::int32_t next_resource_ = 0;

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/frames_command.h"
+#include "cli/replay_command.h"
 #include "sim/simulation.h"
-#include "viewer/frames_command.h"
 #include "viewer/recorder.h"
-#include "viewer/replay_command.h"
 
 namespace sf {
 namespace {

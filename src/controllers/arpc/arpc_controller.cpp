@@ -4,14 +4,15 @@
 
 namespace sf {
 
-ArpcController::ArpcController(const SimConfig& config, std::int64_t robots)
-    : settings_(resolve_arpc_settings(config)) {
-  constants_.cpfa = make_cpfa_constants(config);
+ArpcController::ArpcController(const ControllerContext& context, const CpfaParams& cpfa,
+                               const ArpcParams& arpc)
+    : settings_(resolve_arpc_settings(context, arpc)) {
+  constants_.cpfa = make_cpfa_constants(context, cpfa);
   constants_.settings = &settings_;
-  std::vector<CpfaRobot> cpfa = make_cpfa_robots(config, robots);
-  robots_.reserve(cpfa.size());
-  for (const CpfaRobot& c : cpfa) robots_.push_back(make_arpc_robot(c, settings_));
-  radio_.reserve(static_cast<std::size_t>(robots));
+  const std::vector<CpfaRobot> robots = make_cpfa_robots(context);
+  robots_.reserve(robots.size());
+  for (const CpfaRobot& c : robots) robots_.push_back(make_arpc_robot(c, settings_));
+  radio_.reserve(static_cast<std::size_t>(context.robots));
 }
 
 void ArpcController::step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out) {
@@ -24,7 +25,7 @@ void ArpcController::deliver_field_reports(Nest& nest) {
   radio_.clear();
 }
 
-void ArpcController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void ArpcController::append_extras(Extras& extras) const {
   CpfaCounters cpfa;
   ArpcCounters arpc;
   for (const ArpcRobot& r : robots_) {
@@ -37,13 +38,13 @@ void ArpcController::append_extras(std::vector<std::pair<std::string, double>>& 
   extras.emplace_back("arpc_lost_trips", arpc.lost_trips);
 }
 
-void ArpcController::fill_snapshot(Snapshot& snapshot) const {
+void ArpcController::fill_layers(Layers& layers) const {
+  std::vector<LayerPoint>& points = layers[kArpcRepulsive].points;
   for (std::uint32_t i = 0; i < robots_.size(); ++i) {
     const auto [first, second] = robots_[i].memory.chronological();
-    for (const Vec2 p : first)
-      snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
-    for (const Vec2 p : second)
-      snapshot.repulsive_points.push_back({static_cast<std::int32_t>(i), p});
+    const auto tag = static_cast<std::int32_t>(i);
+    for (const Vec2 p : first) points.push_back({p, 1.0, tag});
+    for (const Vec2 p : second) points.push_back({p, 1.0, tag});
   }
 }
 

@@ -4,12 +4,13 @@
 
 namespace sf {
 
-ArpcNest::ArpcNest(const SimConfig& config)
-    : settings_(resolve_arpc_settings(config)),
+ArpcNest::ArpcNest(const ControllerContext& context, const ArpcSettings& settings,
+                   const CpfaParams& cpfa)
+    : settings_(settings),
       map_(settings_.map),
-      cpfa_(config),
-      rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kNest),
-      missions_(static_cast<std::size_t>(config.swarm.robots)) {}
+      cpfa_(cpfa),
+      rng_(context.seed, StreamPurpose::kNest),
+      missions_(static_cast<std::size_t>(context.robots)) {}
 
 void ArpcNest::pre_step(const TickClock& clock) { cpfa_.pre_step(clock); }
 
@@ -118,16 +119,17 @@ void ArpcNest::add_forced_cluster(Vec2 centre) {
                                                static_cast<std::int64_t>(map_.clusters().size()));
 }
 
-void ArpcNest::fill_snapshot(Snapshot& snapshot) const {
-  cpfa_.fill_snapshot(snapshot);
+void ArpcNest::fill_layers(Layers& layers) const {
+  cpfa_.fill_pheromones(layers[kArpcPheromones]);
   for (const Cluster& c : map_.clusters()) {
-    snapshot.clusters.push_back({static_cast<std::int64_t>(c.id), c.center, c.radius_m,
-                                 static_cast<std::int64_t>(c.visits), c.members});
+    layers[kArpcClusters].circles.push_back({static_cast<std::int64_t>(c.id), c.center, c.radius_m,
+                                             static_cast<std::int64_t>(c.visits)});
+    for (const Vec2 p : c.members) layers[kArpcMembers].points.push_back({p});
   }
-  snapshot.singletons = map_.singletons();
+  for (const Vec2 p : map_.singletons()) layers[kArpcSingletons].points.push_back({p});
 }
 
-void ArpcNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void ArpcNest::append_extras(Extras& extras) const {
   auto add = [&](const char* key, double value) { extras.emplace_back(key, value); };
   const ArpcNestStats& s = stats_;
   cpfa_.append_extras(extras);

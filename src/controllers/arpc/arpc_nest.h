@@ -16,11 +16,22 @@
 #include "controllers/arpc/arpc_settings.h"
 #include "controllers/controller.h"
 #include "controllers/cpfa/cpfa_controller.h"
+#include "controllers/cpfa/cpfa_params.h"
+#include "core/layers.h"
 #include "core/rng.h"
-#include "sim/sim_config.h"
-#include "sim/snapshot.h"
 
 namespace sf {
+
+/// What ARPC shows the viewer, in the paper's Fig. 2 colours: CPFA's pheromones, the nest's
+/// cluster map (clusters magenta, the points that formed them green, reported points in no
+/// cluster yellow, outlined) and the points robots recorded but have not reported (yellow).
+enum ArpcLayer { kArpcPheromones, kArpcClusters, kArpcMembers, kArpcSingletons, kArpcRepulsive };
+inline constexpr std::array<LayerSpec, 5> kArpcLayers = {
+    kPheromoneLayer, LayerSpec{"clusters", "ARPC clusters", LayerKind::kCircles, "#d61ad6", ""},
+    LayerSpec{"members", "Cluster points", LayerKind::kPoints, "#1d9a36", ""},
+    LayerSpec{"singletons", "Unclustered reported points", LayerKind::kPoints, "#f2c200",
+              "#8c7000"},
+    LayerSpec{"repulsive", "Repulsive pheromones", LayerKind::kPoints, "#f2c200", ""}};
 
 /// What a returning robot tells the nest about the trip that ends.
 struct TripReport {
@@ -53,7 +64,8 @@ struct ArpcNestStats {
 
 class ArpcNest {
  public:
-  explicit ArpcNest(const SimConfig& config);
+  /// `settings` as the controller resolved them (resolve_arpc_settings).
+  ArpcNest(const ControllerContext& context, const ArpcSettings& settings, const CpfaParams& cpfa);
 
   /// Pheromone decay on half-second ticks (CPFA PreStep).
   void pre_step(const TickClock& clock);
@@ -72,13 +84,12 @@ class ArpcNest {
   void report_spiral_exhausted(std::uint32_t robot);
 
   PheromoneList& pheromones() { return cpfa_.pheromones(); }
-  const PheromoneList& pheromones() const { return cpfa_.pheromones(); }
   const ClusterMap& map() const { return map_; }
   const ArpcNestStats& stats() const { return stats_; }
-  const ArpcSettings& settings() const { return settings_; }
 
-  void fill_snapshot(Snapshot& snapshot) const;
-  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
+  /// Pheromones, clusters, their members and the singletons (kArpcLayers).
+  void fill_layers(Layers& layers) const;
+  void append_extras(Extras& extras) const;
 
  private:
   struct Mission {

@@ -9,6 +9,8 @@
 // that do not differ between the variants are plain values.
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "core/fields.h"
@@ -95,7 +97,14 @@ struct ArpcParams {
   ArpcSwitch stop_on_pickup = ArpcSwitch::kAuto;          ///< on / on
   ArpcSwitch lost_persists = ArpcSwitch::kAuto;           ///< off / on
 
+  /// The key that picks one of the algorithm's variants: like swarm.algorithm, it does not
+  /// enter a sweep cell's seed (all variants of a replicate see the same layout).
+  static constexpr std::string_view kVariantKey = "variant";
+
   void visit_fields(FieldVisitor& v);
+  /// std::nullopt when the values are consistent, whatever the algorithm of the run
+  /// (arpc_params_problem, arpc_settings.h).
+  std::optional<std::string> problem() const;
 };
 
 inline void ArpcParams::visit_fields(FieldVisitor& v) {

@@ -140,18 +140,6 @@ void reset_trip(ArpcRobot& r, const ArpcSettings& k) {
 
 }  // namespace
 
-std::uint8_t ArpcRobot::state_index() const {
-  switch (phase) {
-    case ArpcPhase::kRepulsionLeg:
-      return 4;
-    case ArpcPhase::kSpiral:
-      return 5;
-    case ArpcPhase::kCpfa:
-      break;
-  }
-  return static_cast<std::uint8_t>(cpfa.state);
-}
-
 ArpcRobot make_arpc_robot(CpfaRobot cpfa, const ArpcSettings& settings) {
   ArpcRobot r;
   r.cpfa = cpfa;

@@ -15,14 +15,15 @@
 #include "controllers/arpc/arpc_spiral.h"
 #include "controllers/arpc/repulsive_memory.h"
 #include "controllers/cpfa/cpfa_robot.h"
+#include "controllers/cpfa/layered_states.h"
 
 namespace sf {
 
 enum class ArpcPhase : std::uint8_t { kCpfa, kRepulsionLeg, kSpiral };
 
 /// Viewer state names: CPFA's four, then the two ARPC phases.
-inline constexpr std::array<std::string_view, 6> kArpcStateNames = {
-    "departing", "searching", "returning", "surveying", "repulsion-leg", "spiralling"};
+inline constexpr LayeredStates<ArpcPhase, ArpcPhase::kCpfa, 3> kArpcStates{
+    {"departing", "searching", "returning", "surveying", "repulsion-leg", "spiralling"}};
 
 /// ARPC's own trip telemetry (CPFA's trip kinds are in CpfaRobot::counters), summed over the
 /// swarm into the run's extras.
@@ -59,7 +60,7 @@ struct ArpcRobot {
   ArpcSpiral spiral;
   double spiral_growth_m_per_rad = 0.01;  ///< authors: becomes the lost growth for good
 
-  std::uint8_t state_index() const;
+  std::uint8_t state_index() const { return kArpcStates.index(phase, cpfa.state); }
 };
 
 struct ArpcConstants {

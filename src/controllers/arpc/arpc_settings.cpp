@@ -98,12 +98,13 @@ std::optional<std::string> arpc_params_problem(const ArpcParams& p) {
   return std::nullopt;
 }
 
-ArpcSettings resolve_arpc_settings(const SimConfig& config) {
-  const ArpcParams& p = config.arpc;
+std::optional<std::string> ArpcParams::problem() const { return arpc_params_problem(*this); }
+
+ArpcSettings resolve_arpc_settings(const ControllerContext& context, const ArpcParams& p) {
   if (auto problem = arpc_params_problem(p)) throw std::invalid_argument(*problem);
   const bool authors = p.variant == ArpcVariant::kAuthorsCode;
-  const double area_m2 = config.arena.size_m * config.arena.size_m;
-  const std::int64_t tps = config.run.ticks_per_second;
+  const double area_m2 = context.arena_size_m * context.arena_size_m;
+  const std::int64_t tps = context.ticks_per_second;
   ArpcSettings s;
   s.variant = p.variant;
   s.alpha_m = p.alpha_m;
@@ -114,7 +115,7 @@ ArpcSettings resolve_arpc_settings(const SimConfig& config) {
   s.map = map_params(p, authors, area_m2);
   s.update_period_ticks = ticks_of(p.update_period_s, tps);
   s.candidates = p.candidates;
-  s.forage_half_m = config.arena.forage_half_m();
+  s.forage_half_m = context.forage_half_m;
   s.spiral_gap_m = p.spiral_gap_m;
   s.spiral_step_rad = p.spiral_step_rad;
   s.spiral_growth_m_per_rad = p.spiral_growth_m_per_rad;

@@ -8,7 +8,7 @@
 
 #include "clustering/cluster_map.h"
 #include "controllers/arpc/arpc_params.h"
-#include "sim/sim_config.h"
+#include "controllers/controller.h"
 
 namespace sf {
 
@@ -55,12 +55,12 @@ struct ArpcSettings {
   bool lost_persists = false;
 };
 
-/// Resolves config.arpc against config.arena and config.run. Throws std::invalid_argument
-/// with arpc_params_problem()'s message if the parameters are inconsistent.
-ArpcSettings resolve_arpc_settings(const SimConfig& config);
+/// Resolves the ARPC parameters against the run (arena, tick rate). Throws
+/// std::invalid_argument with arpc_params_problem()'s message if they are inconsistent.
+ArpcSettings resolve_arpc_settings(const ControllerContext& context, const ArpcParams& params);
 
-/// std::nullopt when config.arpc is consistent; otherwise "key 'arpc.x': reason" (sentinels
-/// other than -1 below zero, eps of 0).
+/// std::nullopt when the ARPC parameters are consistent; otherwise "key 'arpc.x': reason"
+/// (sentinels other than -1 below zero, eps of 0).
 std::optional<std::string> arpc_params_problem(const ArpcParams& params);
 
 }  // namespace sf

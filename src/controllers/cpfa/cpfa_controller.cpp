@@ -4,33 +4,33 @@
 
 namespace sf {
 
-void CpfaNest::fill_snapshot(Snapshot& snapshot) const {
-  for (const auto& p : pheromones_.items()) snapshot.pheromones.push_back({p.position, p.weight});
+void CpfaNest::fill_pheromones(Layer& layer) const {
+  for (const auto& p : pheromones_.items()) layer.points.push_back({p.position, p.weight});
 }
 
-void CpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void CpfaNest::append_extras(Extras& extras) const {
   extras.emplace_back("pheromones_active", static_cast<double>(pheromones_.items().size()));
 }
 
-CpfaConstants make_cpfa_constants(const SimConfig& config) {
+CpfaConstants make_cpfa_constants(const ControllerContext& context, const CpfaParams& params) {
   CpfaConstants k;
-  k.params = &config.cpfa;
-  k.omega_rad = deg_to_rad(config.cpfa.uninformed_search_variation_deg);
-  k.forage_half_m = config.arena.forage_half_m();
-  k.target_tolerance_m = config.motion.target_distance_tolerance_m;
-  k.angle_tolerance_rad = config.motion.target_angle_tolerance_rad;
+  k.params = &params;
+  k.omega_rad = deg_to_rad(params.uninformed_search_variation_deg);
+  k.forage_half_m = context.forage_half_m;
+  k.target_tolerance_m = context.target_tolerance_m;
+  k.angle_tolerance_rad = context.angle_tolerance_rad;
   return k;
 }
 
-std::vector<CpfaRobot> make_cpfa_robots(const SimConfig& config, std::int64_t robots) {
-  std::vector<CpfaRobot> result(static_cast<size_t>(robots));
-  const auto seed = static_cast<std::uint64_t>(config.run.seed);
-  for (size_t i = 0; i < result.size(); ++i) result[i].rng = Rng(seed, StreamPurpose::kRobot, i);
+std::vector<CpfaRobot> make_cpfa_robots(const ControllerContext& context) {
+  std::vector<CpfaRobot> result(static_cast<size_t>(context.robots));
+  for (size_t i = 0; i < result.size(); ++i)
+    result[i].rng = Rng(context.seed, StreamPurpose::kRobot, i);
   return result;
 }
 
-CpfaController::CpfaController(const SimConfig& config, std::int64_t robots)
-    : constants_(make_cpfa_constants(config)), robots_(make_cpfa_robots(config, robots)) {}
+CpfaController::CpfaController(const ControllerContext& context, const CpfaParams& params)
+    : constants_(make_cpfa_constants(context, params)), robots_(make_cpfa_robots(context)) {}
 
 void cpfa_state_step(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones) {
   switch (r.state) {
@@ -49,7 +49,7 @@ void cpfa_state_step(CpfaRobot& r, const CpfaStep& s, PheromoneList* pheromones)
   }
 }
 
-void CpfaController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void CpfaController::append_extras(Extras& extras) const {
   CpfaCounters total;
   for (const auto& r : robots_) total += r.counters;
   append_cpfa_counters(total, extras);

@@ -1,24 +1,25 @@
 #include "controllers/ddsa/ddsa_controller.h"
 
 #include "controllers/cpfa/cpfa_controller.h"
-#include "controllers/gpfa/spiral_search.h"
+#include "controllers/cpfa/spiral_search.h"
 
 namespace sf {
 
-void DdsaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void DdsaNest::append_extras(Extras& extras) const {
   extras.emplace_back("ddsa_spiral_deliveries", static_cast<double>(spiral_deliveries_));
   extras.emplace_back("ddsa_fallback_deliveries", static_cast<double>(fallback_deliveries_));
   extras.emplace_back("ddsa_spirals_finished", static_cast<double>(spirals_finished_));
 }
 
-DdsaController::DdsaController(const SimConfig& config, std::int64_t robots)
-    : params_(&config.ddsa),
-      constants_(make_cpfa_constants(config)),
-      robot_count_(robots),
-      robots_(static_cast<size_t>(robots)) {
-  const std::vector<CpfaRobot> cpfa = make_cpfa_robots(config, robots);
+DdsaController::DdsaController(const ControllerContext& context, const CpfaParams& cpfa,
+                               const DdsaParams& ddsa)
+    : params_(&ddsa),
+      constants_(make_cpfa_constants(context, cpfa)),
+      robot_count_(context.robots),
+      robots_(static_cast<size_t>(context.robots)) {
+  const std::vector<CpfaRobot> robots = make_cpfa_robots(context);
   for (std::uint32_t i = 0; i < robots_.size(); ++i) {
-    robots_[i].cpfa = cpfa[i];
+    robots_[i].cpfa = robots[i];
     robots_[i].spiral = fresh_spiral(i);
     robots_[i].resume = kNestCentre;  // every spiral starts at the nest centre
   }
@@ -27,12 +28,6 @@ DdsaController::DdsaController(const SimConfig& config, std::int64_t robots)
 SquareSpiral DdsaController::fresh_spiral(std::uint32_t robot) const {
   return make_ddsa_spiral(kNestCentre, static_cast<std::int64_t>(robot) + 1, robot_count_,
                           params_->gap_m, constants_.forage_half_m);
-}
-
-std::uint8_t DdsaController::state_index(std::uint32_t robot) const {
-  const DdsaRobot& r = robots_[robot];
-  if (r.mode != DdsaMode::kFallback) return static_cast<std::uint8_t>(r.mode);
-  return static_cast<std::uint8_t>(3 + static_cast<int>(r.cpfa.state));
 }
 
 void DdsaController::to_spiral(DdsaRobot& r, const CpfaStep& s) {

@@ -8,26 +8,28 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "controllers/controller.h"
+#include "controllers/cpfa/cpfa_params.h"
 #include "controllers/cpfa/cpfa_robot.h"
+#include "controllers/cpfa/layered_states.h"
+#include "controllers/ddsa/ddsa_params.h"
+#include "core/layers.h"
 #include "motion/spiral.h"
-#include "sim/sim_config.h"
-#include "sim/snapshot.h"
 
 namespace sf {
 
 /// DDSA's nest keeps no search state; it only counts deliveries for telemetry.
 class DdsaNest {
  public:
-  explicit DdsaNest(const SimConfig&) {}
   void pre_step(const TickClock&) {}
   void post_step(const TickClock&) {}
   void note_delivery(bool fallback) { ++(fallback ? fallback_deliveries_ : spiral_deliveries_); }
   void note_spiral_finished() { ++spirals_finished_; }
-  void fill_snapshot(Snapshot&) const {}
-  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
+  void append_extras(Extras& extras) const;
 
  private:
   std::int64_t spiral_deliveries_ = 0;
@@ -35,10 +37,11 @@ class DdsaNest {
   std::int64_t spirals_finished_ = 0;  ///< reported by robots at the nest
 };
 
+/// DDSA's own modes, then kFallback: CPFA's state machine (shown as CPFA's states, prefixed).
 enum class DdsaMode : std::uint8_t { kToSpiral, kSpiral, kReturning, kFallback };
-inline constexpr std::array<std::string_view, 7> kDdsaStateNames = {
-    "to_spiral",          "spiralling",         "returning",         "fallback_departing",
-    "fallback_searching", "fallback_returning", "fallback_surveying"};
+inline constexpr LayeredStates<DdsaMode, DdsaMode::kFallback, 4> kDdsaStates{
+    {"to_spiral", "spiralling", "returning", "fallback_departing", "fallback_searching",
+     "fallback_returning", "fallback_surveying"}};
 
 struct DdsaRobot {
   CpfaRobot cpfa;  ///< pickup bookkeeping; the whole state machine in fallback
@@ -51,13 +54,17 @@ struct DdsaRobot {
 
 class DdsaController {
  public:
+  using Params = std::tuple<CpfaParams, DdsaParams>;
   using Nest = DdsaNest;
-  DdsaController(const SimConfig& config, std::int64_t robots);
+  DdsaController(const ControllerContext& context, const CpfaParams& cpfa, const DdsaParams& ddsa);
+  Nest make_nest(const ControllerContext&) const { return {}; }
 
   void step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out);
-  std::uint8_t state_index(std::uint32_t robot) const;
-  static std::span<const std::string_view> state_names() { return kDdsaStateNames; }
-  void fill_snapshot(Snapshot&) const {}
+  std::uint8_t state_index(std::uint32_t robot) const {
+    return kDdsaStates.index(robots_[robot].mode, robots_[robot].cpfa.state);
+  }
+  static std::span<const std::string_view> state_names() { return kDdsaStates.names(); }
+  static std::span<const LayerSpec> layers() { return {}; }
   const DdsaRobot& robot(std::uint32_t i) const { return robots_[i]; }
 
  private:
@@ -72,5 +79,6 @@ class DdsaController {
   std::int64_t robot_count_;
   std::vector<DdsaRobot> robots_;
 };
+static_assert(Controller<DdsaController>);
 
 }  // namespace sf

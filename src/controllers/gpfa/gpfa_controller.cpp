@@ -4,17 +4,18 @@
 #include <cmath>
 #include <limits>
 
-#include "controllers/gpfa/spiral_search.h"
+#include "controllers/cpfa/spiral_search.h"
 
 namespace sf {
 
-GpfaNest::GpfaNest(const SimConfig& config)
-    : cpfa_(config),
-      grid_(gpfa_grid_geometry(config)),
-      rng_(static_cast<std::uint64_t>(config.run.seed), StreamPurpose::kNest),
-      forage_half_m_(config.arena.forage_half_m()),
-      min_points_per_visit_(config.gpfa.visit_min_points),
-      whole_grid_(config.gpfa.grid == GpfaGrid::kArena3x3) {
+GpfaNest::GpfaNest(const ControllerContext& context, const CpfaParams& cpfa, const GpfaParams& gpfa,
+                   const GridGeometry& geometry)
+    : cpfa_(cpfa),
+      grid_(geometry),
+      rng_(context.seed, StreamPurpose::kNest),
+      forage_half_m_(context.forage_half_m),
+      min_points_per_visit_(gpfa.visit_min_points),
+      whole_grid_(gpfa.grid == GpfaGrid::kArena3x3) {
   const double cells = static_cast<double>(grid_.cell_count());
   milestone_cells_ = {static_cast<std::int32_t>(std::ceil(0.5 * cells - 1e-9)),
                       static_cast<std::int32_t>(std::ceil(0.9 * cells - 1e-9)), grid_.cell_count()};
@@ -46,17 +47,17 @@ Vec2 GpfaNest::target_of(std::int32_t cell) const {
           std::clamp(c.y, -forage_half_m_, forage_half_m_)};
 }
 
-void GpfaNest::fill_snapshot(Snapshot& snapshot) const {
-  cpfa_.fill_snapshot(snapshot);
-  VisitGridSnapshot& g = snapshot.visit_grid;
+void GpfaNest::fill_layers(Layers& layers) const {
+  cpfa_.fill_pheromones(layers[kGpfaPheromones]);
+  LayerGrid& g = layers[kGpfaHeatmap].grid;
   g.cols = grid_.cols();
   g.rows = grid_.rows();
   g.cell_size_m = grid_.cell_size_m();
   g.origin = grid_.origin();
-  g.visits = grid_.counts();
+  g.counts = grid_.counts();
 }
 
-void GpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void GpfaNest::append_extras(Extras& extras) const {
   cpfa_.append_extras(extras);
   extras.emplace_back("gpfa_cells_assigned", static_cast<double>(cells_assigned_));
   extras.emplace_back("gpfa_reports", static_cast<double>(reports_));
@@ -68,17 +69,18 @@ void GpfaNest::append_extras(std::vector<std::pair<std::string, double>>& extras
   extras.emplace_back("gpfa_cells_100pct_s", milestone_s_[2]);
 }
 
-GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
-    : params_(&config.gpfa),
-      constants_(make_cpfa_constants(config)),
-      geometry_(gpfa_grid_geometry(config)),
-      cell_spiral_(fit_cell_spiral(geometry_.cell_m, config.gpfa)),
-      spiral_step_m_(config.gpfa.spiral_step_m > 0.0 ? config.gpfa.spiral_step_m : kUnboundedM),
-      robots_(static_cast<size_t>(robots)),
-      points_(static_cast<size_t>(robots * config.gpfa.max_reported_points)) {
-  const std::vector<CpfaRobot> cpfa = make_cpfa_robots(config, robots);
+GpfaController::GpfaController(const ControllerContext& context, const CpfaParams& cpfa,
+                               const GpfaParams& gpfa)
+    : params_(&gpfa),
+      constants_(make_cpfa_constants(context, cpfa)),
+      geometry_(gpfa_grid_geometry(context.arena_size_m, gpfa)),
+      cell_spiral_(fit_cell_spiral(geometry_.cell_m, gpfa)),
+      spiral_step_m_(gpfa.spiral_step_m > 0.0 ? gpfa.spiral_step_m : kUnboundedM),
+      robots_(static_cast<size_t>(context.robots)),
+      points_(static_cast<size_t>(context.robots * gpfa.max_reported_points)) {
+  const std::vector<CpfaRobot> robots = make_cpfa_robots(context);
   for (size_t i = 0; i < robots_.size(); ++i) {
-    robots_[i].cpfa = cpfa[i];
+    robots_[i].cpfa = robots[i];
     // Robots first drive to the nest, where the first trip is chosen (as CPFA's first target
     // is the nest centre); the first reference is the nest's cell.
     robots_[i].cpfa.state = CpfaState::kReturning;
@@ -86,7 +88,7 @@ GpfaController::GpfaController(const SimConfig& config, std::int64_t robots)
   }
 }
 
-void GpfaController::append_extras(std::vector<std::pair<std::string, double>>& extras) const {
+void GpfaController::append_extras(Extras& extras) const {
   CpfaCounters cpfa;
   GpfaCounters gpfa;
   for (const GpfaRobot& r : robots_) {
@@ -116,18 +118,17 @@ void GpfaController::append_extras(std::vector<std::pair<std::string, double>>& 
   extras.emplace_back("gpfa_spiral_rings", static_cast<double>(cell_spiral_.rings));
 }
 
-std::uint8_t GpfaController::state_index(std::uint32_t robot) const {
-  const GpfaRobot& r = robots_[robot];
-  switch (r.mode) {
-    case GpfaMode::kToCell:
-      return 4;
-    case GpfaMode::kSpiral:
-      return 5;
-    case GpfaMode::kCpfa:
-      break;
-  }
-  if (r.random_walk && r.cpfa.state == CpfaState::kSearching) return 6;
-  return static_cast<std::uint8_t>(r.cpfa.state);
+RunCost GpfaController::cost(const RunBudget& budget, const CpfaParams&, const GpfaParams& gpfa) {
+  constexpr double kBytesPerCell = 8.0;  // visit count + stamp
+  const double arena_m = budget.context.arena_size_m;
+  const double cols = std::ceil(arena_m / gpfa_cell_size_m(arena_m, gpfa) - 1e-9);
+  return {cols * cols * kBytesPerCell, "arena.size_m' / 'gpfa.cell_size_m", 0.0};
+}
+
+std::optional<std::string> GpfaController::problem(const RunBudget& budget, const CpfaParams& cpfa,
+                                                   const GpfaParams& gpfa) {
+  return gpfa_spiral_problem(budget.context.arena_size_m, budget.context.forward_speed_mps, cpfa,
+                             gpfa);
 }
 
 std::span<Vec2> GpfaController::buffer(std::uint32_t robot) {
@@ -150,6 +151,7 @@ bool recording(const GpfaRobot& r, const GpfaParams& p) {
     case GpfaMode::kToCell:
       return p.report_travel;
     case GpfaMode::kCpfa:
+    case GpfaMode::kRandomWalk:
       break;
   }
   return p.report_cpfa_search && r.cpfa.state == CpfaState::kSearching;
@@ -198,7 +200,6 @@ void GpfaController::at_nest(std::uint32_t robot, const CpfaStep& s, Nest& nest)
   GpfaRobot& r = robots_[robot];
   nest.report(trajectory(robot), s.in.clock.time_s);
   r.points = 0;
-  r.random_walk = false;
   if (r.cpfa.holding_food) cpfa_deliver(r.cpfa, s, nest.pheromones());
   if (!cpfa_informed_departure(r.cpfa, s, nest.pheromones())) grid_departure(r, s, nest);
   cpfa_leave_nest(r.cpfa);
@@ -249,13 +250,13 @@ void GpfaController::spiral(GpfaRobot& r, const CpfaStep& s) {
       ++r.counters.spirals_finished;
       if (params_->random_walk_after_spiral) {
         ++r.counters.random_walks;
-        r.random_walk = true;
         r.cpfa.state = CpfaState::kSearching;
         r.cpfa.search_time = 0;
         cpfa_uninformed_step(r.cpfa, s);
-      } else {
-        cpfa_give_up(r.cpfa, s);
+        r.mode = GpfaMode::kRandomWalk;
+        return;
       }
+      cpfa_give_up(r.cpfa, s);
       break;
   }
   r.mode = GpfaMode::kCpfa;
@@ -272,6 +273,11 @@ void GpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest,
     case GpfaMode::kSpiral:
       spiral(r, s);
       return;
+    case GpfaMode::kRandomWalk:  // CPFA's SEARCHING, until a pickup or a give-up ends it
+      cpfa_state_step(r.cpfa, s, nullptr);
+      r.counters.random_walk_pickups += r.cpfa.holding_food;
+      if (r.cpfa.state != CpfaState::kSearching) r.mode = GpfaMode::kCpfa;
+      return;
     case GpfaMode::kCpfa:
       break;
   }
@@ -279,9 +285,7 @@ void GpfaController::step(std::uint32_t robot, const Perception& in, Nest* nest,
     at_nest(robot, s, *nest);
     return;
   }
-  const bool held = r.cpfa.holding_food;
   cpfa_state_step(r.cpfa, s, nullptr);
-  if (r.random_walk && !held && r.cpfa.holding_food) ++r.counters.random_walk_pickups;
 }
 
 }  // namespace sf

@@ -7,25 +7,36 @@
 // their spiral and report it at the nest, which credits the cell spiralled.
 // Choices and reasons: docs/fidelity.md "GPFA".
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "controllers/controller.h"
 #include "controllers/cpfa/cpfa_controller.h"
+#include "controllers/cpfa/layered_states.h"
 #include "controllers/gpfa/gpfa_geometry.h"
+#include "controllers/gpfa/gpfa_params.h"
 #include "controllers/gpfa/visit_grid.h"
+#include "core/layers.h"
 #include "motion/spiral.h"
-#include "sim/sim_config.h"
-#include "sim/snapshot.h"
 
 namespace sf {
+
+/// What GPFA shows the viewer: the nest's visit grid and CPFA's pheromones.
+enum GpfaLayer { kGpfaHeatmap, kGpfaPheromones };
+inline constexpr std::array<LayerSpec, 2> kGpfaLayers = {
+    LayerSpec{"heatmap", "GPFA visit heat map", LayerKind::kHeatmap, "#ff7f0e", ""},
+    kPheromoneLayer};
 
 /// The nest: CPFA's pheromone list plus the visit grid, and the stream for tie-breaking.
 class GpfaNest {
  public:
-  explicit GpfaNest(const SimConfig& config);
+  GpfaNest(const ControllerContext& context, const CpfaParams& cpfa, const GpfaParams& gpfa,
+           const GridGeometry& geometry);
   void pre_step(const TickClock& clock) { cpfa_.pre_step(clock); }
   void post_step(const TickClock&) {}
   PheromoneList& pheromones() { return cpfa_.pheromones(); }
@@ -39,10 +50,10 @@ class GpfaNest {
   std::int32_t choose_cell(Vec2 reference);
   /// Where a robot drives to search `cell`: its centre, kept inside the forage square.
   Vec2 target_of(std::int32_t cell) const;
-  const VisitGrid& grid() const { return grid_; }
 
-  void fill_snapshot(Snapshot& snapshot) const;
-  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
+  const VisitGrid& grid() const { return grid_; }
+  void fill_layers(Layers& layers) const;
+  void append_extras(Extras& extras) const;
 
  private:
   CpfaNest cpfa_;
@@ -58,10 +69,11 @@ class GpfaNest {
   std::array<double, 3> milestone_s_{};
 };
 
-/// What a GPFA robot does beyond CPFA's states.
-enum class GpfaMode : std::uint8_t { kCpfa, kToCell, kSpiral };
-inline constexpr std::array<std::string_view, 7> kGpfaStateNames = {
-    "departing", "searching", "returning", "surveying", "to_cell", "spiralling", "random_walk"};
+/// What a GPFA robot does: CPFA's state machine, the drive to a cell, its spiral, or CPFA's
+/// random walk after an empty spiral (CPFA's SEARCHING; any other CPFA state ends it).
+enum class GpfaMode : std::uint8_t { kCpfa, kToCell, kSpiral, kRandomWalk };
+inline constexpr LayeredStates<GpfaMode, GpfaMode::kCpfa, 4> kGpfaStates{
+    {"departing", "searching", "returning", "surveying", "to_cell", "spiralling", "random_walk"}};
 
 /// GPFA's per-robot telemetry (CPFA's trip counters live in CpfaRobot::counters).
 struct GpfaCounters {
@@ -77,7 +89,6 @@ struct GpfaCounters {
 struct GpfaRobot {
   CpfaRobot cpfa;
   GpfaMode mode = GpfaMode::kCpfa;
-  bool random_walk = false;  ///< CPFA searching after an empty spiral (state random_walk)
   SquareSpiral spiral;
   std::int32_t spiral_cell = 0;  ///< the cell `spiral` searches; its points are credited to it
   std::int32_t target_cell = 0;  ///< the cell of the grid trip under way
@@ -93,18 +104,29 @@ struct GpfaRobot {
 
 class GpfaController {
  public:
+  using Params = std::tuple<CpfaParams, GpfaParams>;
   using Nest = GpfaNest;
-  GpfaController(const SimConfig& config, std::int64_t robots);
+  GpfaController(const ControllerContext& context, const CpfaParams& cpfa, const GpfaParams& gpfa);
+  Nest make_nest(const ControllerContext& context) const {
+    return Nest(context, *constants_.params, *params_, geometry_);
+  }
 
   void step(std::uint32_t robot, const Perception& in, Nest* nest, Command& out);
-  std::uint8_t state_index(std::uint32_t robot) const;
-  static std::span<const std::string_view> state_names() { return kGpfaStateNames; }
-  void fill_snapshot(Snapshot&) const {}
-  void append_extras(std::vector<std::pair<std::string, double>>& extras) const;
+  std::uint8_t state_index(std::uint32_t robot) const {
+    return kGpfaStates.index(robots_[robot].mode, robots_[robot].cpfa.state);
+  }
+  static std::span<const std::string_view> state_names() { return kGpfaStates.names(); }
+  static std::span<const LayerSpec> layers() { return kGpfaLayers; }
+  void append_extras(Extras& extras) const;
   const GpfaRobot& robot(std::uint32_t i) const { return robots_[i]; }
   std::span<const Vec2> trajectory(std::uint32_t robot) const;
-  const GridGeometry& geometry() const { return geometry_; }
   const CellSpiral& cell_spiral() const { return cell_spiral_; }
+
+  /// The visit grid's memory.
+  static RunCost cost(const RunBudget& budget, const CpfaParams& cpfa, const GpfaParams& gpfa);
+  /// A spiral that leaves part of its cell unscanned (gpfa_spiral_problem).
+  static std::optional<std::string> problem(const RunBudget& budget, const CpfaParams& cpfa,
+                                            const GpfaParams& gpfa);
 
  private:
   std::span<Vec2> buffer(std::uint32_t robot);
@@ -123,5 +145,6 @@ class GpfaController {
   std::vector<GpfaRobot> robots_;
   std::vector<Vec2> points_;  ///< robots x max_reported_points, allocated once
 };
+static_assert(Controller<GpfaController>);
 
 }  // namespace sf

@@ -55,18 +55,17 @@ GridGeometry make_grid_geometry(double arena_size_m, double cell_size_m) {
   return g;
 }
 
-double gpfa_cell_size_m(const SimConfig& config) {
-  return config.gpfa.grid == GpfaGrid::kArena3x3 ? config.arena.size_m / 3.0
-                                                 : config.gpfa.cell_size_m;
+double gpfa_cell_size_m(double arena_size_m, const GpfaParams& params) {
+  return params.grid == GpfaGrid::kArena3x3 ? arena_size_m / 3.0 : params.cell_size_m;
 }
 
-GridGeometry gpfa_grid_geometry(const SimConfig& config) {
-  if (config.gpfa.grid == GpfaGrid::kArena3x3) {
-    GridGeometry g = make_grid_geometry(config.arena.size_m, config.arena.size_m / 3.0);
+GridGeometry gpfa_grid_geometry(double arena_size_m, const GpfaParams& params) {
+  if (params.grid == GpfaGrid::kArena3x3) {
+    GridGeometry g = make_grid_geometry(arena_size_m, arena_size_m / 3.0);
     g.cols = 3;  // exactly, whatever the rounding of side / 3
     return g;
   }
-  return make_grid_geometry(config.arena.size_m, config.gpfa.cell_size_m);
+  return make_grid_geometry(arena_size_m, params.cell_size_m);
 }
 
 CellSpiral fit_cell_spiral(double cell_m, const GpfaParams& p) {
@@ -93,23 +92,23 @@ double cell_spiral_worst_distance_m(double cell_m, const CellSpiral& s) {
   return std::max({kInnerWorstGaps * s.gap_m, kSqrt2 * strip, seam});
 }
 
-double gpfa_scan_reach_m(const SimConfig& config) {
+double gpfa_scan_reach_m(double forward_speed_mps, const CpfaParams& cpfa) {
   constexpr double kScanPeriodS = 0.5;  // CPFA's decision period: scans run at 2 Hz
-  const double r = config.cpfa.food_detection_radius_m;
-  const double half_spacing = 0.5 * config.motion.forward_speed_mps * kScanPeriodS;
+  const double r = cpfa.food_detection_radius_m;
+  const double half_spacing = 0.5 * forward_speed_mps * kScanPeriodS;
   return half_spacing < r ? std::sqrt(r * r - half_spacing * half_spacing) : 0.0;
 }
 
-std::optional<std::string> gpfa_spiral_problem(const SimConfig& config) {
-  const GpfaParams& p = config.gpfa;
-  const double cell_m = gpfa_cell_size_m(config);
+std::optional<std::string> gpfa_spiral_problem(double arena_size_m, double forward_speed_mps,
+                                               const CpfaParams& cpfa, const GpfaParams& p) {
+  const double cell_m = gpfa_cell_size_m(arena_size_m, p);
   const CellSpiral s = fit_cell_spiral(cell_m, p);
-  const double reach = gpfa_scan_reach_m(config);
+  const double reach = gpfa_scan_reach_m(forward_speed_mps, cpfa);
   const double worst = cell_spiral_worst_distance_m(cell_m, s);
   if (worst <= reach + 1e-12) return std::nullopt;
   const std::string reach_text = "the scan reach " + num(reach) + " m (detection radius " +
-                                 num(config.cpfa.food_detection_radius_m) + " m, a scan every " +
-                                 num(0.5 * config.motion.forward_speed_mps) + " m of track)";
+                                 num(cpfa.food_detection_radius_m) + " m, a scan every " +
+                                 num(0.5 * forward_speed_mps) + " m of track)";
   const std::string cell_text = num(cell_m) + " m cell";
   if (s.rings > 0 && kInnerWorstGaps * s.gap_m > reach + 1e-12) {
     const std::string fitted = s.gap_m == p.spiral_gap_m ? ""

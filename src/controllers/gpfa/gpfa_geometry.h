@@ -20,9 +20,9 @@
 #include <optional>
 #include <string>
 
+#include "controllers/cpfa/cpfa_params.h"
 #include "controllers/gpfa/gpfa_params.h"
 #include "core/vec2.h"
-#include "sim/sim_config.h"
 
 namespace sf {
 
@@ -42,8 +42,8 @@ struct GridGeometry {
 /// ceil(arena / cell) cells per side over the square [-arena/2, arena/2]^2.
 GridGeometry make_grid_geometry(double arena_size_m, double cell_size_m);
 /// The cell side gpfa.grid asks for: arena.size_m / 3 or gpfa.cell_size_m.
-double gpfa_cell_size_m(const SimConfig& config);
-GridGeometry gpfa_grid_geometry(const SimConfig& config);
+double gpfa_cell_size_m(double arena_size_m, const GpfaParams& params);
+GridGeometry gpfa_grid_geometry(double arena_size_m, const GpfaParams& params);
 
 /// The spiral searching one cell.
 struct CellSpiral {
@@ -54,11 +54,13 @@ struct CellSpiral {
 CellSpiral fit_cell_spiral(double cell_m, const GpfaParams& params);
 /// Distance from the spiral path (unclipped) to the farthest point of its cell.
 double cell_spiral_worst_distance_m(double cell_m, const CellSpiral& spiral);
-/// sqrt(r^2 - (v 0.5 s / 2)^2), or 0 when the scans are further apart than 2 r.
-double gpfa_scan_reach_m(const SimConfig& config);
+/// sqrt(r^2 - (v 0.5 s / 2)^2), or 0 when the scans are further apart than 2 r
+/// (r = cpfa.food_detection_radius_m, v = the drive speed).
+double gpfa_scan_reach_m(double forward_speed_mps, const CpfaParams& cpfa);
 
 /// std::nullopt when a GPFA spiral covers its whole cell within the scan reach; otherwise a
 /// one-line "key '...': reason".
-std::optional<std::string> gpfa_spiral_problem(const SimConfig& config);
+std::optional<std::string> gpfa_spiral_problem(double arena_size_m, double forward_speed_mps,
+                                               const CpfaParams& cpfa, const GpfaParams& gpfa);
 
 }  // namespace sf
