@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <limits>
 
 namespace sf {
 
@@ -56,6 +57,16 @@ std::uint64_t ByteReader::varint() {
 std::int64_t ByteReader::zigzag() {
   const std::uint64_t bits = varint();
   return static_cast<std::int64_t>((bits >> 1) ^ (~(bits & 1) + 1));
+}
+
+std::int64_t ByteReader::delta_from(std::int64_t base) {
+  const std::uint64_t delta = varint();
+  // Unsigned arithmetic: base may be negative (a zigzag id), and the room left above it is
+  // then more than INT64_MAX.
+  const std::uint64_t room = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) -
+                             static_cast<std::uint64_t>(base);
+  if (delta > room) throw DecodeError("value out of range");
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(base) + delta);
 }
 
 double ByteReader::f64() {

@@ -42,6 +42,9 @@ class ByteReader {
   std::uint8_t u8();
   std::uint64_t varint();
   std::int64_t zigzag();
+  /// base + a varint delta (ascending ids, ticks); a delta that would run past int64 (a
+  /// damaged input) is a DecodeError, not an overflow.
+  std::int64_t delta_from(std::int64_t base);
   double f64();
   std::string str();
   /// Reads a varint count and checks it against the bytes left (each item >= 1 byte).

@@ -30,9 +30,8 @@ std::vector<std::int64_t> read_ascending_ids(ByteReader& in) {
     if (k == 0) {
       ids[0] = in.zigzag();
     } else {
-      const std::uint64_t gap = in.varint();
-      if (gap == 0) throw DecodeError("circle ids not ascending");
-      ids[k] = ids[k - 1] + static_cast<std::int64_t>(gap);
+      ids[k] = in.delta_from(ids[k - 1]);
+      if (ids[k] == ids[k - 1]) throw DecodeError("circle ids not ascending");
     }
   }
   return ids;

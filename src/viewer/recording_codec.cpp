@@ -108,7 +108,7 @@ void encode_event(const RecEvent& e, std::int64_t previous_tick, ByteWriter& out
 
 RecEvent decode_event(ByteReader& in, std::int64_t previous_tick) {
   RecEvent e;
-  e.tick = previous_tick + static_cast<std::int64_t>(in.varint());
+  e.tick = in.delta_from(previous_tick);
   const std::uint8_t kind = in.u8();
   if (kind > static_cast<std::uint8_t>(EventKind::kDelivery)) throw DecodeError("bad event kind");
   e.kind = static_cast<EventKind>(kind);
@@ -257,7 +257,7 @@ void encode_sample(const RecScene& scene, const RecSample& next, const RecSample
 }
 
 void decode_sample(ByteReader& in, const RecScene& scene, RecSample& state) {
-  state.tick += static_cast<std::int64_t>(in.varint());
+  state.tick = in.delta_from(state.tick);
   decode_robots(in, state.robots);
   state.layers.resize(scene.layers.size());
   const std::uint64_t mask = in.varint();

@@ -87,5 +87,16 @@ TEST(ByteIo, VarintsAndZigzagRoundTrip) {
   EXPECT_EQ(small.size(), 1u);  // small magnitudes take one byte
 }
 
+TEST(ByteIo, DeltasThatWouldOverflowAreDecodeErrors) {
+  ByteWriter out;
+  out.varint(5);
+  out.varint(static_cast<std::uint64_t>(INT64_MAX));       // fine from a negative base
+  out.varint(static_cast<std::uint64_t>(INT64_MAX) - 17);  // 18 + this overflows
+  ByteReader in(out.bytes());
+  EXPECT_EQ(in.delta_from(-3), 2);
+  EXPECT_EQ(in.delta_from(-1), INT64_MAX - 1);
+  EXPECT_THROW(in.delta_from(18), DecodeError);
+}
+
 }  // namespace
 }  // namespace sf
