@@ -93,9 +93,16 @@ constexpr std::int64_t kDryRunCells = 1000;
 void dry_run(const SweepOptions& options, std::FILE* out) {
   const SweepSpec spec = checked_spec(options);
   const SweepRecord record = make_sweep_record(spec);
-  const SweepPreview preview = preview_sweep(options.db, record.sweep_hash);
+  SweepPreview preview = preview_sweep(options.db, spec);
+  if (options.force_new_sweep && preview.extends_from > 0) {  // a new sweep, not an extension
+    preview.same_index = -1;
+    preview.extends_from = 0;
+    preview.done.clear();
+    preview.done_wall_s = 0.0;
+  }
   if (preview.same_index < 0 && !preview.sweeps.empty() && !options.force_new_sweep)
-    throw ConfigError(other_sweep_message(options.db, preview.sweeps, record));
+    throw ConfigError(
+        other_sweep_message(options.db, preview.sweeps, record, preview.more_replicates));
   const std::int64_t total = spec.run_count();
   const auto done = static_cast<std::int64_t>(preview.done.size()), todo = total - done;
   std::string text = fmt::format("{}: dry run, nothing written; sweep hash {}, seed {}\n",
@@ -119,9 +126,12 @@ void dry_run(const SweepOptions& options, std::FILE* out) {
     if (index >= 0 && index < total)
       work_done += cell_work[static_cast<std::size_t>(index / spec.replicates)];
   const double work_left = std::max(work_all - work_done, 0.0);
-  const std::string where = preview.same_index >= 0 ? "stored"
-                            : preview.store_exists  ? "new sweep in this store"
-                                                    : "new store";
+  const std::string where = preview.extends_from > 0
+                                ? fmt::format("stored with {} replicates, extended to {}",
+                                              preview.extends_from, spec.replicates)
+                            : preview.same_index >= 0 ? "stored"
+                            : preview.store_exists    ? "new sweep in this store"
+                                                      : "new store";
   text += fmt::format("{}: {} runs already done in {} ({}), {} to run\n", spec.name, done,
                       quote_input(options.db), where, todo);
   const int jobs = static_cast<int>(std::max<std::int64_t>(
@@ -153,7 +163,12 @@ PreparedSweep prepare(const SweepOptions& options) {
   PreparedSweep p;
   p.spec = checked_spec(options);
   p.store = std::make_unique<ResultStore>(options.db);
-  p.sweep = p.store->join_or_add_sweep(make_sweep_record(p.spec), options.force_new_sweep);
+  std::int64_t extended_from = 0;
+  p.sweep = p.store->join_or_add_sweep(p.spec, options.force_new_sweep, &extended_from);
+  if (extended_from > 0 && !options.quiet)
+    fmt::print(stderr, "{}: extended from {} to {} replicates ({} more runs) in {}\n", p.spec.name,
+               extended_from, p.spec.replicates,
+               p.spec.cell_count() * (p.spec.replicates - extended_from), quote_input(options.db));
   p.store->check_sweep(p.sweep, p.spec);
   p.pending = pending_runs(p.spec.run_count(), p.store->done_runs(p.sweep.sweep_id));
   if (!p.pending.empty()) {

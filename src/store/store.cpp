@@ -14,6 +14,7 @@
 #include "sim/timeseries.h"
 #include "store/store_builds.h"
 #include "store/store_claims.h"
+#include "store/store_extend.h"
 #include "store/store_schema.h"
 
 namespace sf {
@@ -35,6 +36,17 @@ void bind_entry(SqliteStatement& statement, int index, const ConfigEntry& entry)
       statement.bind(index, std::string_view(entry.text));
       break;
   }
+}
+
+std::vector<StoredSweep> stored_sweeps(SqliteDb& db) {
+  SqliteStatement query(db,
+                        "SELECT sweep_id, name, sweep_hash, total_runs, first_run_id, replicates "
+                        "FROM sweeps ORDER BY sweep_id");
+  std::vector<StoredSweep> out;
+  while (query.step())
+    out.push_back({query.column_int64(0), query.column_text(1), query.column_text(2),
+                   query.column_int64(3), query.column_int64(4), query.column_int64(5)});
+  return out;
 }
 
 std::string run_extras(const RunResult& result, std::string_view error) {
@@ -190,16 +202,7 @@ ResultStore::~ResultStore() = default;
 
 const std::string& ResultStore::path() const { return impl_->db.path(); }
 
-std::vector<StoredSweep> ResultStore::sweeps() {
-  SqliteStatement query(impl_->db,
-                        "SELECT sweep_id, name, sweep_hash, total_runs, first_run_id FROM sweeps "
-                        "ORDER BY sweep_id");
-  std::vector<StoredSweep> out;
-  while (query.step())
-    out.push_back({query.column_int64(0), query.column_text(1), query.column_text(2),
-                   query.column_int64(3), query.column_int64(4)});
-  return out;
-}
+std::vector<StoredSweep> ResultStore::sweeps() { return stored_sweeps(impl_->db); }
 
 StoredSweep ResultStore::add_sweep(const SweepRecord& r) {
   SqliteTransaction transaction(impl_->db);
@@ -227,7 +230,9 @@ StoredSweep ResultStore::insert_sweep(const SweepRecord& r) {
   throw StoreError(fmt::format("{}: the new sweep row vanished", quote_input(path())));
 }
 
-StoredSweep ResultStore::join_or_add_sweep(const SweepRecord& record, bool force_new) {
+StoredSweep ResultStore::join_or_add_sweep(const SweepSpec& spec, bool force_new,
+                                           std::int64_t* extended_from) {
+  const SweepRecord record = make_sweep_record(spec);
   SqliteTransaction transaction(impl_->db);  // BEGIN IMMEDIATE: one writer looks and adds
   const auto stored = sweeps();
   std::vector<StoredSweep> same;
@@ -240,6 +245,15 @@ StoredSweep ResultStore::join_or_add_sweep(const SweepRecord& record, bool force
         quote_input(path()), quote_input(record.name), record.sweep_hash, same.size(),
         same[0].sweep_id, same[1].sweep_id));
   if (same.size() == 1) return same.front();
+  const auto other_count = same_sweep_other_replicates(stored, spec);
+  if (other_count && !force_new) {
+    if (other_count->replicates > spec.replicates)
+      throw ConfigError(other_sweep_message(path(), stored, record, other_count->replicates));
+    const StoredSweep extended = extend_sweep(impl_->db, *other_count, record, spec.cell_count());
+    transaction.commit();
+    if (extended_from) *extended_from = other_count->replicates;
+    return extended;
+  }
   if (!stored.empty() && !force_new) throw ConfigError(other_sweep_message(path(), stored, record));
   const StoredSweep added = insert_sweep(record);
   transaction.commit();
@@ -321,6 +335,7 @@ std::vector<std::int64_t> ResultStore::claim_runs(const StoredSweep& sweep,
   if (candidates.empty() || want == 0) return claimed;
   SqliteDb& db = impl_->db;
   SqliteTransaction transaction(db);
+  require_same_layout(db, sweep, path());
   SqliteStatement status(db, "SELECT status FROM runs WHERE run_id = ?");
   SqliteStatement claim(db,
                         "SELECT owner, heartbeat_s FROM claims WHERE sweep_id = ? AND "
@@ -389,6 +404,7 @@ bool ResultStore::write_run(const StoredSweep& sweep, const SweepRun& run, const
   impl_->prepare();
   const std::int64_t run_id = sweep.first_run_id + run.run_index;
   SqliteTransaction transaction(impl_->db);
+  require_same_layout(impl_->db, sweep, path());
   impl_->drop_claim->bind(1, sweep.sweep_id);
   impl_->drop_claim->bind(2, run.run_index);
   impl_->drop_claim->run();
@@ -430,7 +446,13 @@ SweepRecord make_sweep_record(const SweepSpec& spec) {
 }
 
 std::string other_sweep_message(const std::string& path, const std::vector<StoredSweep>& stored,
-                                const SweepRecord& record) {
+                                const SweepRecord& record, std::int64_t more_replicates) {
+  if (more_replicates > 0)
+    return fmt::format(
+        "{}: holds sweep '{}' with {} replicates, more than the {} asked for; ask for {} or "
+        "more (--replicates) to resume or extend it, or use another --db file",
+        quote_input(path), quote_input(record.name), more_replicates, record.replicates,
+        more_replicates);
   const auto& last = stored.back();
   const std::string others =
       stored.size() > 1 ? fmt::format(" and {} other sweep(s)", stored.size() - 1) : "";
@@ -441,7 +463,8 @@ std::string other_sweep_message(const std::string& path, const std::vector<Store
       quote_input(record.name), record.sweep_hash);
 }
 
-SweepPreview preview_sweep(const std::string& path, const std::string& sweep_hash) {
+SweepPreview preview_sweep(const std::string& path, const SweepSpec& spec) {
+  const std::string hash = sweep_hash(spec);
   SweepPreview preview;
   std::error_code error;
   if (!std::filesystem::exists(path, error) || std::filesystem::file_size(path, error) == 0 ||
@@ -451,23 +474,35 @@ SweepPreview preview_sweep(const std::string& path, const std::string& sweep_has
   check_existing_store(db);  // the refusals of a sweep, without creating the schema
   if (table_names(db).empty()) return preview;  // an empty database: the sweep would fill it
   preview.store_exists = true;
-  SqliteStatement rows(db,
-                       "SELECT sweep_id, name, sweep_hash, total_runs, first_run_id FROM sweeps "
-                       "ORDER BY sweep_id");
-  while (rows.step()) {
-    preview.sweeps.push_back({rows.column_int64(0), rows.column_text(1), rows.column_text(2),
-                              rows.column_int64(3), rows.column_int64(4)});
-    if (preview.sweeps.back().sweep_hash == sweep_hash && preview.same_index < 0)
-      preview.same_index = static_cast<std::int64_t>(preview.sweeps.size()) - 1;
+  preview.sweeps = stored_sweeps(db);
+  const auto index_of = [&](std::int64_t sweep_id) {
+    for (std::size_t i = 0; i < preview.sweeps.size(); ++i)
+      if (preview.sweeps[i].sweep_id == sweep_id) return static_cast<std::int64_t>(i);
+    return std::int64_t{-1};
+  };
+  for (const auto& sweep : preview.sweeps)
+    if (sweep.sweep_hash == hash) {
+      preview.same_index = index_of(sweep.sweep_id);
+      break;
+    }
+  if (preview.same_index < 0) {
+    const auto other = same_sweep_other_replicates(preview.sweeps, spec);
+    if (!other) return preview;
+    if (other->replicates > spec.replicates) {
+      preview.more_replicates = other->replicates;
+      return preview;
+    }
+    preview.same_index = index_of(other->sweep_id);
+    preview.extends_from = other->replicates;
   }
-  if (preview.same_index < 0) return preview;
   SqliteStatement done(db,
-                       "SELECT run_index, wall_s FROM runs WHERE sweep_id = ? AND status = 'done' "
-                       "ORDER BY run_index");
+                       "SELECT cell_index, replicate, wall_s FROM runs WHERE sweep_id = ? AND "
+                       "status = 'done' ORDER BY run_index");
   done.bind(1, preview.sweeps[static_cast<std::size_t>(preview.same_index)].sweep_id);
   while (done.step()) {
-    preview.done.push_back(done.column_int64(0));
-    preview.done_wall_s += done.column_double(1);
+    // In the spec's layout: the same as stored unless the sweep is extended.
+    preview.done.push_back(done.column_int64(0) * spec.replicates + done.column_int64(1));
+    preview.done_wall_s += done.column_double(2);
   }
   return preview;
 }

@@ -58,6 +58,7 @@ struct StoredSweep {
   std::string sweep_hash;
   std::int64_t total_runs = 0;
   std::int64_t first_run_id = 1;
+  std::int64_t replicates = 0;
 };
 
 class ResultStore {
@@ -73,11 +74,14 @@ class ResultStore {
   const std::string& path() const;
   std::vector<StoredSweep> sweeps();
   StoredSweep add_sweep(const SweepRecord& record);
-  /// The stored sweep with the record's hash, else a new one (in an empty store, or with
-  /// `force_new`): looked up and added in one write transaction, so that two processes
-  /// starting the same sweep on one store get one sweep row and both join it. Throws
-  /// ConfigError if the store holds another sweep and not `force_new`.
-  StoredSweep join_or_add_sweep(const SweepRecord& record, bool force_new);
+  /// The stored sweep with the spec's hash, else the stored sweep that is the spec with fewer
+  /// replicates, extended to the spec's count (store_extend.h; `extended_from` = its former
+  /// count), else a new one (in an empty store, or with `force_new`): looked up and added in
+  /// one write transaction, so that two processes starting the same sweep on one store get one
+  /// sweep row and both join it. Throws ConfigError if the store holds another sweep (or this
+  /// one with more replicates) and not `force_new`.
+  StoredSweep join_or_add_sweep(const SweepSpec& spec, bool force_new,
+                                std::int64_t* extended_from = nullptr);
   /// Checks what the store holds for `sweep` against the spec it is resumed with (run count,
   /// run ids, indices, seeds, statuses, run-id ranges of the other sweeps); throws StoreError
   /// "PATH: damaged store: ..." naming the first problem.
@@ -118,20 +122,24 @@ class ResultStore {
 
 /// What a store holds for one sweep, read without writing anything (`sweep --dry-run`).
 struct SweepPreview {
-  bool store_exists = false;        ///< false: no file yet (or an empty one)
-  std::vector<StoredSweep> sweeps;  ///< every sweep of the store, by sweep_id
-  std::int64_t same_index = -1;     ///< index in `sweeps` of the sweep with the asked hash
-  std::vector<std::int64_t> done;   ///< run_index of that sweep's runs with status 'done'
-  double done_wall_s = 0.0;         ///< their summed wall_s
+  bool store_exists = false;         ///< false: no file yet (or an empty one)
+  std::vector<StoredSweep> sweeps;   ///< every sweep of the store, by sweep_id
+  std::int64_t same_index = -1;      ///< index in `sweeps` of the sweep asked for (or extended)
+  std::int64_t extends_from = 0;     ///< > 0: that sweep has this many replicates, fewer
+  std::int64_t more_replicates = 0;  ///< > 0: the store has the sweep with this many, more
+  /// run_index (in the spec's layout) of that sweep's runs with status 'done'.
+  std::vector<std::int64_t> done;
+  double done_wall_s = 0.0;  ///< their summed wall_s
 };
-/// Reads `path` (query-only) for the sweep with `sweep_hash`. Throws StoreError for a file
-/// that is not a result store (not SQLite, an evolve store, ...).
-SweepPreview preview_sweep(const std::string& path, const std::string& sweep_hash);
+/// Reads `path` (query-only) for the sweep of `spec` (or that sweep with fewer replicates).
+/// Throws StoreError for a file that is not a result store (not SQLite, an evolve store, ...).
+SweepPreview preview_sweep(const std::string& path, const SweepSpec& spec);
 
 /// The refusal of a sweep against a store that holds others (`stored` not empty), as
-/// join_or_add_sweep throws it without `force_new`.
+/// join_or_add_sweep throws it without `force_new`; `more_replicates` > 0: the store holds
+/// this sweep with that many replicates, more than asked for.
 std::string other_sweep_message(const std::string& path, const std::vector<StoredSweep>& stored,
-                                const SweepRecord& record);
+                                const SweepRecord& record, std::int64_t more_replicates = 0);
 
 /// The files of a store (the file, -wal, -shm, -journal) that do not exist yet, so that a
 /// store that fails to open can delete those SQLite created meanwhile (call only once the

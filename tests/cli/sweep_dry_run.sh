@@ -48,6 +48,16 @@ status=0
 grep -q "0 runs already done in s.sqlite (new sweep in this store), 6 to run" plan4.txt || { cat plan4.txt; fail "forced"; }
 [ "$(query s.sqlite "SELECT COUNT(*) FROM sweeps")" = 1 ] || fail "dry run added a sweep"
 
+# More replicates than stored: an extension, planned as one (the 3 stored runs kept).
+"$bin" sweep tiny.toml --db s.sqlite --dry-run --replicates 6 > plan5.txt || fail "dry run of an extension failed"
+grep -q "3 runs already done in s.sqlite (stored with 3 replicates, extended to 6), 9 to run" plan5.txt ||
+  { cat plan5.txt; fail "extension plan"; }
+[ "$(query s.sqlite "SELECT replicates FROM sweeps")" = 3 ] || fail "dry run extended the sweep"
+# Fewer replicates than stored: refused, naming the stored count.
+status=0
+"$bin" sweep tiny.toml --db s.sqlite --dry-run --replicates 2 > out.txt 2> err.txt || status=$?
+[ "$status" = 2 ] && grep -q "with 3 replicates, more than the 2 asked for" err.txt || { cat err.txt; fail "fewer replicates"; }
+
 # Bad input is still bad input.
 status=0
 "$bin" sweep tiny.toml --db new.sqlite --dry-run --set swarm.robts=2 > out.txt 2> err.txt || status=$?
