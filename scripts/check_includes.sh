@@ -14,7 +14,7 @@ floors=(
   "controllers"
   "sim"
   "config viewer"
-  "sweep cluster fidelity"
+  "sweep cluster fidelity argos_import"
   "store"
   "evolve"
   "cli"

@@ -12,11 +12,11 @@ cd "$(dirname "$0")/.."
 level=${1:-dev}
 runtime=(
   g++ make cmake ninja-build pkg-config
-  libtomlplusplus-dev libcli11-dev libfmt-dev libsqlite3-dev libcairo2-dev
+  libtomlplusplus-dev libcli11-dev libfmt-dev libsqlite3-dev libcairo2-dev libpugixml-dev
   python3 python3-numpy python3-scipy python3-pandas python3-matplotlib
 )
 dev=(
-  build-essential dpkg-dev git clang clang-format libclang-rt-14-dev sqlite3
+  build-essential dpkg-dev git clang clang-format libclang-rt-14-dev sqlite3 libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-pytest

@@ -14,6 +14,7 @@
 #include "cli/evolve_command.h"
 #include "cli/export_command.h"
 #include "cli/frames_command.h"
+#include "cli/import_argos_command.h"
 #include "cli/mpi_sweep.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
@@ -302,6 +303,17 @@ void add_fidelity_command(CLI::App& app, sf::FidelityBenchOptions& options, int&
   command->callback([&] { status = sf::run_fidelity_bench(options); });
 }
 
+void add_import_argos_command(CLI::App& app, sf::ImportArgosOptions& options, int& status) {
+  CLI::App* command = app.add_subcommand(
+      "import-argos",
+      "convert a CPFA-ARGoS (or ARPC authors') XML experiment file to an experiment file (TOML "
+      "on stdout; what cannot be mapped is listed on stderr)");
+  command->add_option("file", options.file, "ARGoS experiment file (.argos / .xml)")
+      ->required()
+      ->check(path_given());
+  command->callback([&] { status = sf::run_import_argos_command(options); });
+}
+
 /// "swarmforage bogus ..." names the unknown command (CLI11 says "A subcommand is required").
 bool reject_unknown_command(CLI::App& app, int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return false;
@@ -339,6 +351,8 @@ int main(int argc, char** argv) {
   add_report_command(app, report, status);
   sf::FidelityBenchOptions fidelity;
   add_fidelity_command(app, fidelity, status);
+  sf::ImportArgosOptions import_argos;
+  add_import_argos_command(app, import_argos, status);
   if (reject_unknown_command(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
