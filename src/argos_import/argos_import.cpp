@@ -625,10 +625,13 @@ class Importer {
   /// Robot count, then swarm.placement where ARGoS's grids put the robots exactly where one
   /// of swarmforage's placements does (or a uniform distribution over the arena = random).
   void finish_placement() {
-    if (robots_ == 0) return;
+    if (robots_sources_.empty() && !placed_one_by_one_) return;  // no foot-bots at all
     const std::string source =
-        robots_sources_.size() == 1 && !placed_one_by_one_
-            ? robots_sources_.front()
+        robots_sources_.size() == 1 && !placed_one_by_one_ ? robots_sources_.front()
+        : placed_one_by_one_
+            ? std::string(
+                  "the foot-bots of /argos-configuration/arena (in <distribute> blocks "
+                  "and placed one by one)")
             : fmt::format("the sum of {} foot-bot quantities", robots_sources_.size());
     const std::string where =
         first_quantity_ ? origin(first_quantity_->node, first_quantity_->attr)
