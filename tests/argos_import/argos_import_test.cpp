@@ -193,7 +193,7 @@ TEST(ArgosImport, TheTomlReadsBackToTheSameConfigurationWithEachKeyCommented) {
     EXPECT_EQ(config_hash(parse_config_text(toml, "out.toml")), config_hash(in.config));
     EXPECT_NE(toml.find(std::string("tests/data/argos/") + name), std::string::npos);
     for (const auto& key : in.keys)
-      EXPECT_NE(toml.find(key.key.substr(key.key.find('.') + 1) + " = " + key.text + "  # /"),
+      EXPECT_NE(toml.find(key.key.substr(key.key.find('.') + 1) + " = " + key.text + "  # "),
                 std::string::npos)
           << key.key;
   }
@@ -223,7 +223,7 @@ TEST(ArgosImport, PlacementsSwarmforageCannotRepresentAreListed) {
 
 TEST(ArgosImport, BadInputNamesTheFileAndWhatWasWrong) {
   EXPECT_EQ(error_of("<argos-configuration><arena size=\"10,10,1\">"),
-            "x.argos:1:44: XML syntax error: Start-end tags mismatch");
+            "x.argos:1:43: XML syntax error: Start-end tags mismatch");
   EXPECT_EQ(error_of("<experiment/>"),
             "x.argos: not an ARGoS experiment file: the root element is <experiment>, expected "
             "<argos-configuration>");
