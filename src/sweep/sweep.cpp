@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "config/config_limits.h"
 #include "config/result_json.h"
 #include "core/hash.h"
@@ -10,9 +12,20 @@
 
 namespace sf {
 
+namespace {
+
+/// The axes of a cell list after the first advance with it: they are not a dimension.
+bool follows_first_of_group(const SweepSpec& spec, std::size_t a) {
+  return a > 0 && spec.axes[a].group >= 0 && spec.axes[a - 1].group == spec.axes[a].group;
+}
+
+}  // namespace
+
 std::int64_t SweepSpec::cell_count() const {
   std::int64_t cells = 1;
-  for (const auto& axis : axes) cells *= static_cast<std::int64_t>(axis.values.size());
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (!follows_first_of_group(*this, a))
+      cells *= static_cast<std::int64_t>(axes[a].values.size());
   return cells;
 }
 
@@ -20,10 +33,13 @@ std::vector<std::size_t> cell_value_indices(const SweepSpec& spec, std::int64_t 
   std::vector<std::size_t> indices(spec.axes.size());
   auto rest = static_cast<std::size_t>(cell_index);
   for (std::size_t a = spec.axes.size(); a-- > 0;) {  // last axis varies fastest
+    if (follows_first_of_group(spec, a)) continue;
     const std::size_t size = spec.axes[a].values.size();
     indices[a] = rest % size;
     rest /= size;
   }
+  for (std::size_t a = 1; a < spec.axes.size(); ++a)
+    if (follows_first_of_group(spec, a)) indices[a] = indices[a - 1];
   return indices;
 }
 
@@ -88,6 +104,8 @@ std::string sweep_hash(const SweepSpec& spec) {
   std::uint64_t hash = fnv1a64("swarmforage-sweep-v1\n");
   hash = fnv1a64(hex64(config_hash(spec.base)) + "\n", hash);
   for (const auto& axis : spec.axes) {
+    // A key of the cell list is marked (a sweep without one hashes as before).
+    if (axis.group >= 0) hash = fnv1a64("cells:", hash);
     hash = fnv1a64(axis.key + "=", hash);
     for (const auto& text : axis.texts) hash = fnv1a64(text + ",", hash);
     hash = fnv1a64("\n", hash);
@@ -101,9 +119,13 @@ std::string axes_json(const SweepSpec& spec) {
   for (std::size_t a = 0; a < spec.axes.size(); ++a) {
     const auto& axis = spec.axes[a];
     out += fmt::format("{}{}: [", a ? ", " : "", json_string(axis.key));
-    for (std::size_t v = 0; v < axis.texts.size(); ++v) {
+    // The values a key takes, each once (a key of the cell list may repeat values).
+    std::vector<std::string> listed;
+    for (const std::string& text : axis.texts)
+      if (std::find(listed.begin(), listed.end(), text) == listed.end()) listed.push_back(text);
+    for (std::size_t v = 0; v < listed.size(); ++v) {
       const bool quote = axis.kind == FieldKind::kChoice;
-      out += fmt::format("{}{}", v ? ", " : "", quote ? json_string(axis.texts[v]) : axis.texts[v]);
+      out += fmt::format("{}{}", v ? ", " : "", quote ? json_string(listed[v]) : listed[v]);
     }
     out += "]";
   }

@@ -1,8 +1,9 @@
 #pragma once
 // Sweep files: a base configuration (the sections of an experiment file) plus a [sweep]
-// table with the sweep seed, the replicate count and [sweep.axes] (config key -> list of
-// values). The run matrix is the cross product of the axes (first axis in the file
-// outermost) times the replicates; run_index is cell-major, replicate-minor.
+// table with the sweep seed, the replicate count, [sweep.axes] (config key -> list of
+// values) and optionally an explicit cell list ([sweep] cells). The run matrix is the cross
+// product of the cell list (outermost) and the axes (first axis in the file next) times the
+// replicates; run_index is cell-major, replicate-minor.
 // Syntax: docs/sweeps.md.
 #include <cstdint>
 #include <optional>
@@ -26,6 +27,9 @@ struct SweepAxis {
   /// False for keys that select the algorithm (swarm.algorithm, arpc.variant): they do not
   /// enter the run seed, so every algorithm of a cell and replicate sees the same layout.
   bool enters_seed = true;
+  /// 0: a key of [sweep] cells, whose axes advance together (value k of each is cell k of the
+  /// list) and come first; -1: an axis of [sweep.axes], crossed with the others.
+  int group = -1;
 };
 
 struct SweepSpec {

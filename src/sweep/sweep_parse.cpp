@@ -269,6 +269,86 @@ std::vector<SweepAxis> parse_axes(std::string_view file, const toml::node& node)
   return axes;
 }
 
+/// A cell's keys: "section.name" = v or section.name = v (nested tables), in key order.
+void flatten_cell(const toml::table& table, const std::string& prefix,
+                  std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (const auto& [name, node] : table) {
+    const std::string key =
+        prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (const auto* nested = node.as_table(); nested && !is_config_key(key))
+      flatten_cell(*nested, key, out);
+    else
+      out.emplace_back(key, &node);
+  }
+}
+
+/// [sweep] cells = [{ "k1" = a, "k2" = b }, ...]: an explicit list of cells, each setting the
+/// same keys. They become axes of one group (their values advance together, one per cell of
+/// the list), crossed with [sweep.axes] as one more axis, outermost.
+std::vector<SweepAxis> parse_cells(std::string_view file, const toml::node& node) {
+  const std::string origin = origin_of(file, node);
+  const auto* list = node.as_array();
+  if (!list || list->empty())
+    throw ConfigError(
+        fmt::format("{}: key 'sweep.cells': expected a non-empty list of tables, e.g. [{{ "
+                    "\"swarm.robots\" = 8, \"arena.size_m\" = 7.0 }}]",
+                    origin));
+  if (list->size() > static_cast<std::size_t>(kMaxSweepRuns))
+    throw ConfigError(fmt::format("{}: key 'sweep.cells': {} cells, more runs than the limit of {}",
+                                  origin, list->size(), kMaxSweepRuns));
+  std::vector<SweepAxis> axes;
+  std::unordered_map<std::string, std::string> seen;  // the cell's canonical texts -> where
+  const std::vector<std::string>& selecting = algorithm_selecting_keys();
+  for (const auto& element : *list) {
+    const std::string where = origin_of(file, element);
+    const auto* table = element.as_table();
+    std::vector<std::pair<std::string, const toml::node*>> cell;
+    if (table) flatten_cell(*table, "", cell);
+    if (cell.empty())
+      throw ConfigError(fmt::format(
+          "{}: key 'sweep.cells': expected a table of key = value for each cell", where));
+    const bool first_cell = axes.empty();
+    if (!first_cell && cell.size() != axes.size())
+      throw ConfigError(fmt::format(
+          "{}: key 'sweep.cells': this cell sets {} keys, the first cell {}; every cell sets "
+          "the same keys",
+          where, cell.size(), axes.size()));
+    SimConfig scratch;
+    std::string texts;
+    for (std::size_t column = 0; column < cell.size(); ++column) {
+      const auto& [key, value] = cell[column];
+      const std::string at = origin_of(file, *value);
+      if (first_cell) {
+        require_config_key(key, at);
+        reject_run_seed(key, at);
+        SweepAxis axis;
+        axis.key = key;
+        axis.origin = at;
+        axis.group = 0;
+        axis.enters_seed = std::find(selecting.begin(), selecting.end(), key) == selecting.end();
+        axes.push_back(std::move(axis));
+      } else if (axes[column].key != key) {
+        throw ConfigError(fmt::format(
+            "{}: key 'sweep.cells': key '{}' is not set by the first cell (at {}); every cell "
+            "sets the same keys",
+            at, quote_input(key), axes.front().origin));
+      }
+      const ConfigValue v = scalar_value(*value, at, key, " inside a cell");
+      set_config_value(scratch, key, v, at);  // type and range check
+      const ConfigEntry entry = *config_entry(scratch, key);
+      axes[column].kind = entry.kind;
+      axes[column].values.push_back(v);
+      axes[column].texts.push_back(entry.text);
+      texts += key + "=" + entry.text + "\n";
+    }
+    const auto [first, fresh] = seen.emplace(texts, where);
+    if (!fresh)
+      throw ConfigError(
+          fmt::format("{}: key 'sweep.cells': the same cell as at {}", where, first->second));
+  }
+  return axes;
+}
+
 std::int64_t integer_in(const toml::node& node, std::string_view origin, std::string_view key,
                         std::int64_t min, std::int64_t max) {
   const auto* value = node.as_integer();
@@ -283,6 +363,7 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
   const auto* table = node.as_table();
   if (!table) throw ConfigError(fmt::format("{}: 'sweep' must be a table", origin_of(file, node)));
   bool have_replicates = false;
+  std::vector<SweepAxis> crossed, listed;
   for (const auto& [name, value] : *table) {
     const std::string origin = origin_of(file, value);
     const std::string_view key = name.str();
@@ -299,7 +380,9 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
       spec.replicates = integer_in(value, origin, "sweep.replicates", 1, kMaxReplicates);
       have_replicates = true;
     } else if (key == "axes") {
-      spec.axes = parse_axes(file, value);
+      crossed = parse_axes(file, value);
+    } else if (key == "cells") {
+      listed = parse_cells(file, value);
     } else if (key == "timeseries_every_s") {
       const auto number = value.value<double>();
       if (!number || !(*number >= 0.0 && *number <= kMaxTimeSeriesEvery_s))
@@ -311,10 +394,20 @@ bool apply_sweep_table(SweepSpec& spec, std::string_view file, const toml::node&
     } else {
       throw ConfigError(
           fmt::format("{}: unknown key 'sweep.{}' (expected name, seed, replicates, "
-                      "timeseries_every_s or axes)",
+                      "timeseries_every_s, axes or cells)",
                       origin, quote_input(key)));
     }
   }
+  for (const SweepAxis& axis : listed)
+    for (const SweepAxis& other : crossed)
+      if (axis.key == other.key)
+        throw ConfigError(fmt::format(
+            "{}: key '{}' is set by both [sweep] cells and [sweep.axes] (also at {}); give it in "
+            "one of them",
+            other.origin, quote_input(axis.key), axis.origin));
+  spec.axes = std::move(listed);  // the cell list is the outermost axis
+  spec.axes.insert(spec.axes.end(), std::make_move_iterator(crossed.begin()),
+                   std::make_move_iterator(crossed.end()));
   return have_replicates;
 }
 
@@ -347,7 +440,9 @@ void apply_overrides(SweepSpec& spec, const SweepOverrides& overrides, bool have
 
 void check_matrix_size(const SweepSpec& spec) {
   double runs = static_cast<double>(spec.replicates);
-  for (const auto& axis : spec.axes) runs *= static_cast<double>(axis.values.size());
+  for (const auto& axis : spec.axes)
+    if (axis.group < 0 || &axis == &spec.axes.front())  // a cell list counts once
+      runs *= static_cast<double>(axis.values.size());
   if (runs > static_cast<double>(kMaxSweepRuns))
     throw ConfigError(fmt::format("{}: the run matrix has {:.0f} runs (limit {})",
                                   quote_input(spec.file_path), runs, kMaxSweepRuns));

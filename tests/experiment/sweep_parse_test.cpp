@@ -243,6 +243,99 @@ TEST(SweepParse, RangesAreTheListsTheyStandFor) {
   EXPECT_EQ(c.axes[0].texts, (std::vector<std::string>{"1", "3", "5"}));
 }
 
+TEST(SweepParse, ACellListIsOneAxisOfKeysThatAdvanceTogether) {
+  // Robots and arena grow together (3 cells), crossed with two algorithms: 6 cells.
+  const std::string text = R"([sweep]
+replicates = 2
+cells = [
+  { "swarm.robots" = 8, "arena.size_m" = 7.0 },
+  { swarm = { robots = 16 }, "arena.size_m" = 10.0 },
+  { "swarm.robots" = 32, "arena.size_m" = 14.0 },
+]
+[sweep.axes]
+"swarm.algorithm" = ["cpfa", "arpc"]
+)";
+  const SweepSpec spec = parse_sweep_text(text, "cells.toml");
+  ASSERT_EQ(spec.axes.size(), 3u);
+  EXPECT_EQ(spec.cell_count(), 6);
+  EXPECT_EQ(spec.run_count(), 12);
+  const std::string expected[] = {"arena.size_m=7, swarm.robots=8, swarm.algorithm=cpfa",
+                                  "arena.size_m=7, swarm.robots=8, swarm.algorithm=arpc",
+                                  "arena.size_m=10, swarm.robots=16, swarm.algorithm=cpfa",
+                                  "arena.size_m=10, swarm.robots=16, swarm.algorithm=arpc",
+                                  "arena.size_m=14, swarm.robots=32, swarm.algorithm=cpfa",
+                                  "arena.size_m=14, swarm.robots=32, swarm.algorithm=arpc"};
+  for (std::int64_t cell = 0; cell < 6; ++cell)
+    EXPECT_EQ(describe_cell(spec, cell), expected[cell]);
+  const SimConfig last = cell_config(spec, 5);
+  EXPECT_EQ(last.swarm.robots, 32);
+  EXPECT_DOUBLE_EQ(last.arena.size_m, 14.0);
+  // Algorithms of one listed cell share seeds, as with crossed axes.
+  EXPECT_EQ(run_seed(spec, 2, 1), run_seed(spec, 3, 1));
+  EXPECT_NE(run_seed(spec, 0, 1), run_seed(spec, 2, 1));
+  EXPECT_EQ(axes_json(spec),
+            "{\"arena.size_m\": [7, 10, 14], \"swarm.robots\": [8, 16, 32], "
+            "\"swarm.algorithm\": [\"cpfa\", \"arpc\"]}");
+
+  // The same values crossed are another sweep (9 x 2 cells), hashed apart.
+  const SweepSpec crossed = parse_sweep_text(sweep_with_axes(R"("arena.size_m" = [7.0, 10.0, 14.0]
+"swarm.robots" = [8, 16, 32]
+"swarm.algorithm" = ["cpfa", "arpc"]
+)"),
+                                             "crossed.toml");
+  EXPECT_EQ(crossed.cell_count(), 18);
+  EXPECT_NE(sweep_hash(crossed), sweep_hash(spec));
+  // A listed key may repeat values across cells.
+  const SweepSpec repeated = parse_sweep_text(R"([sweep]
+replicates = 1
+cells = [{ "swarm.robots" = 8, "resources.count" = 16 }, { "swarm.robots" = 8, "resources.count" = 32 }]
+)",
+                                              "r.toml");
+  EXPECT_EQ(repeated.cell_count(), 2);
+  EXPECT_EQ(axes_json(repeated), "{\"resources.count\": [16, 32], \"swarm.robots\": [8]}");
+}
+
+TEST(SweepParse, ACellListIsCheckedCellByCell) {
+  const auto message = [](const std::string& cells) {
+    try {
+      parse_sweep_text("[sweep]\nreplicates = 1\ncells = " + cells + "\n", "bad.toml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("[]").find("bad.toml:3: key 'sweep.cells': expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(message("[1, 2]").find("expected a table of key = value for each cell"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{ "swarm.robots" = 8 }, { "swarm.robots" = 8, "arena.size_m" = 7 }])")
+                .find("this cell sets 2 keys, the first cell 1"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{ "swarm.robots" = 8 }, { "arena.size_m" = 7 }])")
+                .find("key 'arena.size_m' is not set by the first cell"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{ "swarm.robots" = 8 }, { "swarm.robots" = 8 }])")
+                .find("the same cell as at bad.toml:3"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{ "swarm.robts" = 8 }])").find("unknown key"), std::string::npos);
+  EXPECT_NE(message(R"([{ "run.seed" = 8 }])").find("run seeds are derived"), std::string::npos);
+  EXPECT_NE(message(R"([{ "swarm.robots" = 0 }])").find("swarm.robots"), std::string::npos);
+  try {
+    parse_sweep_text(R"([sweep]
+replicates = 1
+cells = [{ "swarm.robots" = 8 }]
+[sweep.axes]
+"swarm.robots" = [4, 8]
+)",
+                     "both.toml");
+    FAIL() << "a key in both the cell list and the axes";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("is set by both [sweep] cells and [sweep.axes]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SweepParse, InvalidCellIsReportedWithItsValues) {
   // Every value alone is in range, but 100000 resources do not fit a 14 m arena.
   const SweepSpec spec = parse_sweep_text(sweep_with_axes(R"("arena.size_m" = [14]
