@@ -30,11 +30,12 @@ namespace sf {
 
 struct Perception {
   TickClock clock;
-  Vec2 position;
-  double heading_rad = 0.0;
-  bool in_nest = false;  ///< within the nest radius of the nest centre
-  Vec2 target;           ///< the mover's current target (after any out-of-range replacement)
-  const ResourceSensor* resources = nullptr;
+  Vec2 position;             ///< what localisation reports (noise.position_sigma_m; else true)
+  double heading_rad = 0.0;  ///< what localisation reports (noise.heading_sigma_rad; else true)
+  bool in_nest = false;      ///< within the nest radius of the nest centre
+  Vec2 target;               ///< the mover's current target (after any out-of-range replacement)
+  /// The resource sensor, answering around the robot's true position.
+  ResourceScan resources;
 };
 
 struct Command {

@@ -28,12 +28,16 @@ constexpr std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b, std::uint64_t
 
 /// What a stream is for. Values are part of the determinism contract: never renumber.
 enum class StreamPurpose : std::uint64_t {
-  kLayout = 1,     ///< resource placement
-  kRobot = 2,      ///< one stream per robot controller (index = robot id)
-  kNest = 3,       ///< nest-side decisions (candidate targets, tie breaks)
-  kPlacement = 4,  ///< robot start placement
-  kMotion = 5,     ///< destination noise etc.
-  kEvolve = 6,     ///< genetic algorithm of `swarmforage evolve` (operators, trial seeds)
+  kLayout = 1,             ///< resource placement
+  kRobot = 2,              ///< one stream per robot controller (index = robot id)
+  kNest = 3,               ///< nest-side decisions (candidate targets, tie breaks)
+  kPlacement = 4,          ///< robot start placement
+  kMotion = 5,             ///< destination noise etc.
+  kEvolve = 6,             ///< genetic algorithm of `swarmforage evolve` (operators, trial seeds)
+  kLocalisationNoise = 7,  ///< noise.position_sigma_m, heading_sigma_rad (index = robot id)
+  kMotionError = 8,        ///< noise.drive/turn_error_sigma, wheel_slip_sigma (index = robot id)
+  kProximityNoise = 9,     ///< noise.proximity_sigma, proximity_miss_probability (robot id)
+  kDetectionNoise = 10,    ///< noise.detection_miss_probability (index = robot id)
 };
 
 __extension__ typedef unsigned __int128 Uint128;  // GCC/Clang extension, for Lemire's method

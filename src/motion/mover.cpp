@@ -1,5 +1,6 @@
 #include "motion/mover.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angle.h"
@@ -12,9 +13,19 @@ void push(MoverState& m, PlannedPrimitive p) {
   if (m.queue_size < 2) m.queue[m.queue_size++] = p;
 }
 
-void start(MoverState& m, PlannedPrimitive p) {
+/// The ticks a primitive planned for p.ticks runs with a multiplicative duration error (at
+/// least one: a planned primitive still moves). One draw, only if its kind's sigma is set.
+std::int32_t ticks_with_error(const MoverConstants& c, PlannedPrimitive p, Rng& error_rng) {
+  const double sigma = p.kind == Primitive::kForward ? c.drive_error_sigma : c.turn_error_sigma;
+  if (sigma <= 0.0 || p.ticks <= 0) return p.ticks;
+  const double ticks =
+      std::round(static_cast<double>(p.ticks) * (1.0 + error_rng.normal01() * sigma));
+  return static_cast<std::int32_t>(std::max(1.0, ticks));
+}
+
+void start(MoverState& m, const MoverConstants& c, PlannedPrimitive p, Rng* error_rng) {
   m.current = p.kind;
-  m.ticks_left = p.ticks;
+  m.ticks_left = error_rng ? ticks_with_error(c, p, *error_rng) : p.ticks;
 }
 
 PlannedPrimitive turn_by(const MoverConstants& c, double angle_deg, bool left) {
@@ -47,7 +58,7 @@ PlannedPrimitive plan(const MoverState& m, const MoverConstants& c, Vec2 positio
 /// last bit: the vector's angle in degrees (atan2 times CRadians::RADIANS_TO_DEGREES) within
 /// [-cone, +cone], both ends included. A single reading on a cone-edge sensor lands on the
 /// edge up to rounding, which ARGoS decides one way for +37.5 deg and the other for -37.5 deg.
-bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vector) {
+bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vector, Rng* error_rng) {
   if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0) return false;
   // Cheap test first (most obstacles are beside or behind); it admits the cone with a margin
   // and the exact angle decides.
@@ -62,7 +73,8 @@ bool avoid_collision(MoverState& m, const MoverConstants& c, Vec2 obstacle_vecto
   m.pending_pop = false;
   push(m, {Primitive::kForward, forward_ticks(c, c.avoidance_step_m)});
   // Obstacle on the right (bearing <= 0) -> turn left, else right.
-  start(m, turn_by(c, c.avoid_half_cone_deg + std::abs(bearing_deg), bearing_deg <= 0.0));
+  start(m, c, turn_by(c, c.avoid_half_cone_deg + std::abs(bearing_deg), bearing_deg <= 0.0),
+        error_rng);
   ++m.collisions;
   return true;
 }
@@ -109,7 +121,7 @@ bool mover_is_idle(const MoverState& m) {
 }
 
 void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool heading_to_nest,
-                      Vec2 position, Rng& noise_rng) {
+                      Vec2 position, Rng& noise_rng, Rng* error_rng) {
   const double noise = c.params->destination_noise_stdev;
   if (!heading_to_nest && noise > 0.0) {
     const double sigma = noise * distance(position, m.target);  // reference: previous target
@@ -120,7 +132,7 @@ void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool 
     m.target = position;
     m.queue_size = 0;
     m.pending_pop = false;
-    start(m, turn_by(c, c.avoid_half_cone_deg, /*left=*/false));
+    start(m, c, turn_by(c, c.avoid_half_cone_deg, /*left=*/false), error_rng);
     return;
   }
   m.target = target;
@@ -140,14 +152,16 @@ void mover_expire(MoverState& m, const MoverConstants& c) {
   m.current = Primitive::kStop;
 }
 
-void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad) {
+void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                Rng* error_rng) {
   m.wheels = Primitive::kStop;
   push(m, plan(m, c, position, heading_rad));
   m.pending_pop = true;
-  if (c.params->idle_ticks_between_primitives < 2) mover_pop(m, c);  // plan and pop in one tick
+  if (c.params->idle_ticks_between_primitives < 2)
+    mover_pop(m, c, error_rng);  // plan and pop in one tick
 }
 
-void mover_pop(MoverState& m, const MoverConstants& c) {
+void mover_pop(MoverState& m, const MoverConstants& c, Rng* error_rng) {
   m.wheels = Primitive::kStop;
   if (m.queue_size == 0) {  // only reachable via a cleared queue
     m.pending_pop = false;
@@ -156,15 +170,15 @@ void mover_pop(MoverState& m, const MoverConstants& c) {
   const PlannedPrimitive next = m.queue[--m.queue_size];
   m.pending_pop = m.queue_size > 0;
   if (next.kind == Primitive::kStop || next.ticks <= 0) return;
-  start(m, next);
+  start(m, c, next, error_rng);
   if (c.params->idle_ticks_between_primitives >= 1) return;
   --m.ticks_left;
   m.wheels = m.current;
 }
 
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
-                        Vec2 obstacle_vector) {
-  if (avoid_collision(m, c, obstacle_vector)) {
+                        Vec2 obstacle_vector, Rng* error_rng) {
+  if (avoid_collision(m, c, obstacle_vector, error_rng)) {
     m.ticks_left--;  // the turn runs from this tick on
     m.wheels = m.current;
     return;
@@ -180,9 +194,9 @@ void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, d
   }
   // Stopped: plan, then pop; each takes a zero-command tick in the reference.
   if (mover_needs_plan(m))
-    mover_plan(m, c, position, heading_rad);
+    mover_plan(m, c, position, heading_rad, error_rng);
   else
-    mover_pop(m, c);
+    mover_pop(m, c, error_rng);
 }
 
 }  // namespace sf

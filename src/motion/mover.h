@@ -51,16 +51,24 @@ struct MoverConstants {
   double avoid_half_cone_deg = 37.5;
   double avoidance_step_m = 0.08;
   double forage_half_m = 0.0;
+  /// noise.drive_error_sigma / turn_error_sigma: a primitive started with an error stream
+  /// runs round(N (1 + e)) ticks, e ~ N(0, sigma), instead of the N it was planned for.
+  double drive_error_sigma = 0.0;
+  double turn_error_sigma = 0.0;
   std::array<WheelCommand, 4> speeds;  ///< wheel speeds of each Primitive, by its value
   const MotionParams* params = nullptr;
 };
 MoverConstants make_mover_constants(const MotionParams& params, double ticks_per_second,
                                     double forage_half_m);
 
+// Every function below that may start a primitive takes the robot's motion-error stream
+// (`error_rng`, StreamPurpose::kMotionError): null when noise.drive_error_sigma and
+// turn_error_sigma are 0, and then nothing is drawn.
+
 /// SetTarget: stores the target; a target outside the forage square is replaced by the robot's
 /// position and an immediate 37.5 deg right turn (the reference's only wall behaviour).
 void mover_set_target(MoverState& m, const MoverConstants& c, Vec2 target, bool heading_to_nest,
-                      Vec2 position, Rng& noise_rng);
+                      Vec2 position, Rng& noise_rng, Rng* error_rng = nullptr);
 /// True when mover_set_target would change nothing: the same nest-bound target again (as
 /// CPFA's RETURNING state sets every tick), inside the forage square, so without noise.
 inline bool mover_target_unchanged(const MoverState& m, const MoverConstants& c, Vec2 target,
@@ -77,19 +85,20 @@ void mover_stop(MoverState& m);
 void mover_expire(MoverState& m, const MoverConstants& c);
 /// Stopped and nothing queued: SetNextMovement's plan (and the pop too, with fewer than two
 /// idle ticks between primitives).
-void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad);
+void mover_plan(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
+                Rng* error_rng = nullptr);
 /// Stopped with a planned primitive waiting: pops and starts it.
-void mover_pop(MoverState& m, const MoverConstants& c);
+void mover_pop(MoverState& m, const MoverConstants& c, Rng* error_rng = nullptr);
 /// Which of mover_plan / mover_pop a stopped mover needs.
 inline bool mover_needs_plan(const MoverState& m) { return !m.pending_pop & (m.queue_size == 0); }
 
 /// mover_step for every tick but the common one (handled inline below).
 void mover_step_general(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
-                        Vec2 obstacle_vector);
+                        Vec2 obstacle_vector, Rng* error_rng = nullptr);
 /// One tick of Move(): collision avoidance from the proximity vector (robot frame), then the
 /// running primitive or the planner. Writes m.wheels.
 inline void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, double heading_rad,
-                       Vec2 obstacle_vector) {
+                       Vec2 obstacle_vector, Rng* error_rng = nullptr) {
   // Most ticks: nothing in sight and a primitive still running.
   if (obstacle_vector.x == 0.0 && obstacle_vector.y == 0.0 && m.current != Primitive::kStop &&
       m.ticks_left > 0) {
@@ -97,7 +106,7 @@ inline void mover_step(MoverState& m, const MoverConstants& c, Vec2 position, do
     m.wheels = m.current;
     return;
   }
-  mover_step_general(m, c, position, heading_rad, obstacle_vector);
+  mover_step_general(m, c, position, heading_rad, obstacle_vector, error_rng);
 }
 
 /// The wheel speeds the mover produced this tick.

@@ -219,6 +219,49 @@ void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_
   }
 }
 
+namespace {
+
+/// The fraction of a wheel's travel left after this tick's slip.
+double slip_kept(Rng& rng, double sigma) {
+  return 1.0 - std::min(1.0, std::abs(rng.normal01() * sigma));
+}
+
+}  // namespace
+
+void integrate_primitives_with_slip(std::span<Vec2> positions, std::span<double> headings_rad,
+                                    std::span<Vec2> heading_dirs,
+                                    std::span<const MoverState> movers,
+                                    std::span<Primitive> applied, const TickMotionTable& motions,
+                                    double wheel_base_m, double slip_sigma,
+                                    std::span<Rng> slip_rngs) {
+  const double half_base_m = 0.5 * wheel_base_m;
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const Primitive now = movers[i].wheels;
+    const TickMotion& m = motions[tick_motion_index(applied[i], now)];
+    applied[i] = now;
+    if (m.advance_m == 0.0 && m.heading_step_rad == 0.0) continue;  // at rest: nothing slips
+    Rng& rng = slip_rngs[i];
+    const double left_m =
+        (m.advance_m - half_base_m * m.heading_step_rad) * slip_kept(rng, slip_sigma);
+    const double right_m =
+        (m.advance_m + half_base_m * m.heading_step_rad) * slip_kept(rng, slip_sigma);
+    const double advance_m = 0.5 * (left_m + right_m);
+    const double turn_rad = (right_m - left_m) / wheel_base_m;
+    const Vec2 dir = heading_dirs[i];
+    const Vec2 mid = Vec2::from_polar(1.0, headings_rad[i] + 0.5 * turn_rad);
+    positions[i] += mid * advance_m;
+    headings_rad[i] = wrap_pi_near(headings_rad[i] + turn_rad);
+    const double c = std::cos(turn_rad), s = std::sin(turn_rad);
+    heading_dirs[i] = {c * dir.x - s * dir.y, s * dir.x + c * dir.y};
+  }
+}
+
+double ProximityNoise::apply(double reading) const {
+  if (miss_probability > 0.0 && rng->uniform01() < miss_probability) return 0.0;
+  if (sigma > 0.0) reading = std::clamp(reading + rng->normal01() * sigma, 0.0, 1.0);
+  return reading;
+}
+
 void keep_inside_arena(std::span<Vec2> positions, double radius_m, double arena_half_m) {
   const double limit = arena_half_m - radius_m;
   for (auto& p : positions) {
@@ -352,7 +395,8 @@ void ProximityRing::cast_nose(const RayFrame& frame, Vec2 nose_world, Vec2 nose_
 
 Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
                                      std::span<const Vec2> heading_dirs,
-                                     std::span<const std::uint32_t> others) const {
+                                     std::span<const std::uint32_t> others,
+                                     const ProximityNoise* noise) const {
   const Vec2 self = positions[robot];
   const Vec2 heading_dir = heading_dirs[robot];
   const double c = heading_dir.x, s = heading_dir.y;
@@ -393,6 +437,13 @@ Vec2 ProximityRing::collision_vector(std::uint32_t robot, std::span<const Vec2> 
   }
   if (seen == 0) return {};
   Vec2 sum;
+  if (noise) {
+    for (; seen != 0; seen &= seen - 1) {
+      const int k = std::countr_zero(seen);
+      sum += directions[k] * noise->apply(proximity_reading(nearest_m[k]));
+    }
+    return sum / static_cast<double>(kSensors);
+  }
   for (; seen != 0; seen &= seen - 1) {  // the sensors that saw something, ascending
     const int k = std::countr_zero(seen);
     sum += directions[k] * proximity_reading(nearest_m[k]);

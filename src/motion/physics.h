@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "core/rng.h"
 #include "core/vec2.h"
 #include "motion/mover.h"
 #include "motion/neighbours.h"
@@ -57,6 +58,18 @@ void integrate_primitives(std::span<Vec2> positions, std::span<double> headings_
                           std::span<Vec2> heading_dirs, std::span<const MoverState> movers,
                           std::span<Primitive> applied, const TickMotionTable& motions);
 
+/// integrate_primitives with wheel slip (noise.wheel_slip_sigma > 0): each tick a moving
+/// body's two wheel travels (from its TickMotion: advance -+ half the wheel base x turn) each
+/// lose a fraction |N(0, sigma)| clipped to [0, 1], drawn from the robot's motion-error stream
+/// (left, then right; nothing is drawn for a body at rest), and the body moves by what is left
+/// (mid-point rule: a drive that turns advances along the mean heading of the tick).
+void integrate_primitives_with_slip(std::span<Vec2> positions, std::span<double> headings_rad,
+                                    std::span<Vec2> heading_dirs,
+                                    std::span<const MoverState> movers,
+                                    std::span<Primitive> applied, const TickMotionTable& motions,
+                                    double wheel_base_m, double slip_sigma,
+                                    std::span<Rng> slip_rngs);
+
 /// Keeps every robot centre inside [-(half - radius), half - radius]^2.
 void keep_inside_arena(std::span<Vec2> positions, double radius_m, double arena_half_m);
 
@@ -65,6 +78,20 @@ void keep_inside_arena(std::span<Vec2> positions, double radius_m, double arena_
 /// touch (built with a radius of at least 2 radius_m plus any drift since it was built).
 void resolve_contacts(std::span<Vec2> positions, double radius_m, double arena_half_m,
                       const NeighbourList& near, int iterations);
+
+/// Reading noise of the IR ring (noise.proximity_sigma, noise.proximity_miss_probability) and
+/// the robot's stream (StreamPurpose::kProximityNoise). It acts on the sensors that see
+/// something, in ascending sensor order: first a miss (one draw if the probability is set:
+/// the sensor reads 0), then an additive Gaussian error (one draw if sigma is set), the
+/// result clipped to [0, 1]. A sensor with nothing in range reads 0 exactly (no ghost
+/// obstacles), so a robot with nobody in reach draws nothing.
+struct ProximityNoise {
+  double sigma = 0.0;
+  double miss_probability = 0.0;
+  Rng* rng = nullptr;
+  /// The noisy reading, or 0 for a missed detection.
+  double apply(double reading) const;
+};
 
 /// The foot-bot proximity ring: 24 IR sensors at 7.5 + 15 k degrees, range `range_m`,
 /// mounted on the body radius. A ray hits another robot's body (a disc of the same radius)
@@ -85,8 +112,8 @@ class ProximityRing {
   /// must hold every robot within reach_sq_m2() of `robot`. `heading_dirs` (of every robot)
   /// place the grippers.
   Vec2 collision_vector(std::uint32_t robot, std::span<const Vec2> positions,
-                        std::span<const Vec2> heading_dirs,
-                        std::span<const std::uint32_t> others) const;
+                        std::span<const Vec2> heading_dirs, std::span<const std::uint32_t> others,
+                        const ProximityNoise* noise = nullptr) const;
 
   /// Squared centre distance beyond which another robot cannot be sensed.
   double reach_sq_m2() const { return reach_sq_m2_; }

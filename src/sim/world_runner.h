@@ -98,11 +98,15 @@ class WorldRunner {
   void decide(std::uint32_t i) {
     Perception in;
     in.clock = world_.clock;
-    in.position = world_.positions[i];
-    in.heading_rad = world_.headings_rad[i];
+    // The pose is what the robot's localisation reports (noisy with noise.position_sigma_m /
+    // heading_sigma_rad); being in the nest and what the resource sensor sees are physical
+    // facts of where the robot truly is.
+    const SensedPose pose = world_.sensed_pose(i);
+    in.position = pose.position;
+    in.heading_rad = pose.heading_rad;
     in.in_nest = world_.in_nest(i);
     in.target = world_.movers[i].target;
-    in.resources = &world_.resource_sensor;
+    in.resources = world_.resource_scan(i);
     Command command;
     controller_.step(i, in, in.in_nest ? &nest_ : nullptr, command);
     world_.apply(i, command);

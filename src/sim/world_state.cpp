@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angle.h"
 #include "motion/physics.h"
 #include "world/resource_layout.h"
 #include "world/start_placement.h"
@@ -126,6 +127,56 @@ WorldState::WorldState(const SimConfig& config)
   robot_cell_m_ = std::max(reach_m, sparse_cell_m);
   robot_bounds_ = {{-half, -half}, {half, half}};
   find_neighbours();
+  make_noise_streams();
+}
+
+void WorldState::make_noise_streams() {
+  const NoiseParams& noise = config_.noise;
+  const auto seed = static_cast<std::uint64_t>(config_.run.seed);
+  const auto streams = [&](StreamPurpose purpose) {
+    std::vector<Rng> rngs;
+    for (std::uint32_t i = 0; i < robot_count(); ++i) rngs.emplace_back(seed, purpose, i);
+    return rngs;
+  };
+  localisation_noise_ = noise.localisation();
+  primitive_error_ = noise.motion_error();
+  mover_.drive_error_sigma = noise.drive_error_sigma;
+  mover_.turn_error_sigma = noise.turn_error_sigma;
+  if (localisation_noise_) {
+    localisation_rngs_ = streams(StreamPurpose::kLocalisationNoise);
+    sensed_poses_.assign(robot_count(), SensedPose{});
+    sensed_at_tick_.assign(robot_count(), -1);
+  }
+  if (noise.motion_error() || noise.wheel_slip())
+    motion_error_rngs_ = streams(StreamPurpose::kMotionError);
+  if (noise.proximity()) proximity_rngs_ = streams(StreamPurpose::kProximityNoise);
+  if (noise.detection()) detection_rngs_ = streams(StreamPurpose::kDetectionNoise);
+}
+
+SensedPose WorldState::noisy_pose(std::uint32_t robot) {
+  if (sensed_at_tick_[robot] == clock.tick) return sensed_poses_[robot];
+  const NoiseParams& noise = config_.noise;
+  Rng& rng = localisation_rngs_[robot];
+  SensedPose pose{positions[robot], headings_rad[robot]};
+  if (noise.position_sigma_m > 0.0) {
+    pose.position.x += rng.normal01() * noise.position_sigma_m;
+    pose.position.y += rng.normal01() * noise.position_sigma_m;
+  }
+  if (noise.heading_sigma_rad > 0.0)
+    pose.heading_rad = wrap_pi(pose.heading_rad + rng.normal01() * noise.heading_sigma_rad);
+  sensed_poses_[robot] = pose;
+  sensed_at_tick_[robot] = clock.tick;
+  return pose;
+}
+
+Vec2 WorldState::obstacle_vector(std::uint32_t robot) {
+  if (proximity_rngs_.empty())
+    return proximity_ring_.collision_vector(robot, positions, heading_dirs,
+                                            in_reach_.of(robot, neighbours_));
+  const ProximityNoise noise{config_.noise.proximity_sigma,
+                             config_.noise.proximity_miss_probability, &proximity_rngs_[robot]};
+  return proximity_ring_.collision_vector(robot, positions, heading_dirs,
+                                          in_reach_.of(robot, neighbours_), &noise);
 }
 
 bool WorldState::neighbours_stale() const {
@@ -161,8 +212,13 @@ void WorldState::advance_clock() {
 void WorldState::move_robots() {
   const bool dynamics2d = config_.motion.contact_model == ContactModel::kDynamics2d;
   if (dynamics2d) gather_contact_bodies();
-  integrate_primitives(positions, headings_rad, heading_dirs, movers, applied_wheels_,
-                       tick_motions_);
+  if (config_.noise.wheel_slip())
+    integrate_primitives_with_slip(positions, headings_rad, heading_dirs, movers, applied_wheels_,
+                                   tick_motions_, kWheelBase_m, config_.noise.wheel_slip_sigma,
+                                   motion_error_rngs_);
+  else
+    integrate_primitives(positions, headings_rad, heading_dirs, movers, applied_wheels_,
+                         tick_motions_);
   if (dynamics2d) solve_contacts();
   if (neighbours_stale()) find_neighbours();
   if (!dynamics2d)
@@ -255,7 +311,7 @@ void WorldState::apply_command(std::uint32_t robot, const Command& command) {
   if (command.stop) mover_stop(movers[robot]);
   if (command.set_target)
     mover_set_target(movers[robot], mover_, command.target, command.heading_to_nest,
-                     positions[robot], motion_rng_);
+                     sensed_pose(robot).position, motion_rng_, motion_error_rng(robot));
 }
 
 void WorldState::step_movers() {
@@ -286,17 +342,23 @@ void WorldState::step_movers() {
     popping_movers_[popping] = i;
     popping += !senses & stopped & !needs_plan;
   }
+  // The planner plans from the pose the robot believes it has (sensed_pose), as
+  // CPFA-ARGoS's BaseController plans from its positioning sensor.
   for (std::uint32_t k = 0; k < expiring; ++k) mover_expire(movers[expiring_movers_[k]], mover);
   for (std::uint32_t k = 0; k < planning; ++k) {
     const std::uint32_t i = planning_movers_[k];
-    mover_plan(movers[i], mover, positions[i], headings_rad[i]);
+    const SensedPose pose = sensed_pose(i);
+    mover_plan(movers[i], mover, pose.position, pose.heading_rad, motion_error_rng(i));
   }
-  for (std::uint32_t k = 0; k < popping; ++k) mover_pop(movers[popping_movers_[k]], mover);
+  for (std::uint32_t k = 0; k < popping; ++k) {
+    const std::uint32_t i = popping_movers_[k];
+    mover_pop(movers[i], mover, motion_error_rng(i));
+  }
   for (std::uint32_t k = 0; k < sensing; ++k) {
     const std::uint32_t i = sensing_movers_[k];
-    const Vec2 obstacle =
-        proximity_ring_.collision_vector(i, positions, heading_dirs, in_reach_.of(i, neighbours_));
-    mover_step(movers[i], mover, positions[i], headings_rad[i], obstacle);
+    const Vec2 obstacle = obstacle_vector(i);
+    const SensedPose pose = sensed_pose(i);
+    mover_step(movers[i], mover, pose.position, pose.heading_rad, obstacle, motion_error_rng(i));
   }
 }
 

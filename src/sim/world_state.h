@@ -21,6 +21,12 @@
 
 namespace sf {
 
+/// A robot's pose as its controller and planner see it.
+struct SensedPose {
+  Vec2 position;
+  double heading_rad = 0.0;
+};
+
 class WorldState {
  public:
   explicit WorldState(const SimConfig& config);
@@ -47,7 +53,20 @@ class WorldState {
   void step_movers();
   /// The mover's per-run constants (speeds, tolerances, forage square), made once.
   const MoverConstants& mover() const { return mover_; }
-  /// CPFA collision vector of the proximity ring (robot frame).
+  /// What the robot's localisation reports this tick: its true pose, or with
+  /// noise.position_sigma_m / heading_sigma_rad a noisy reading, drawn the first time it is
+  /// asked for in a tick (controller step, set target or plan: all see the same reading).
+  SensedPose sensed_pose(std::uint32_t robot) {
+    if (!localisation_noise_) return {positions[robot], headings_rad[robot]};
+    return noisy_pose(robot);
+  }
+  /// The robot's resource sensor for this tick's controller step (at its true position).
+  ResourceScan resource_scan(std::uint32_t robot) {
+    if (detection_rngs_.empty()) return {resource_sensor, positions[robot]};
+    return {resource_sensor, positions[robot], &detection_rngs_[robot],
+            config_.noise.detection_miss_probability};
+  }
+  /// CPFA collision vector of the noise-free proximity ring (robot frame).
   Vec2 proximity(std::uint32_t robot) const {
     if (!in_reach_.any(robot)) return {};  // most robots, most ticks
     return proximity_ring_.collision_vector(robot, positions, heading_dirs,
@@ -80,6 +99,14 @@ class WorldState {
   /// True once some robot has moved half the Verlet skin since the list was built.
   bool neighbours_stale() const;
   void apply_command(std::uint32_t robot, const Command& command);
+  SensedPose noisy_pose(std::uint32_t robot);
+  /// The robot's motion-error stream when primitives' durations have an error, else null.
+  Rng* motion_error_rng(std::uint32_t robot) {
+    return primitive_error_ ? &motion_error_rngs_[robot] : nullptr;
+  }
+  /// Collision vector of robot i for its mover, with the ring's reading noise if set.
+  Vec2 obstacle_vector(std::uint32_t robot);
+  void make_noise_streams();
   void find_neighbours();
   /// Adds the robots touching another this tick to the telemetry.
   void count_touching_robots(double touching_sq_m2);
@@ -117,6 +144,15 @@ class WorldState {
   double robot_cell_m_;
   double neighbour_radius_m_;
   Rng motion_rng_;
+  // Noise (config.noise): streams per robot, empty when their noise is off.
+  bool localisation_noise_ = false;
+  bool primitive_error_ = false;  ///< drive or turn duration error
+  std::vector<Rng> localisation_rngs_;
+  std::vector<Rng> motion_error_rngs_;  ///< primitive durations and wheel slip
+  std::vector<Rng> proximity_rngs_;
+  std::vector<Rng> detection_rngs_;
+  std::vector<SensedPose> sensed_poses_;      ///< this tick's reading, when localisation is noisy
+  std::vector<std::int64_t> sensed_at_tick_;  ///< tick of each robot's reading (-1: none yet)
 };
 
 }  // namespace sf

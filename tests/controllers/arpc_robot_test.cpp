@@ -51,10 +51,10 @@ struct ArpcRobotFixture : ::testing::Test {
   Command step() {
     Command out;
     ResourceSensor sensor(grid);
-    in.resources = &sensor;
+    in.resources = ResourceScan(sensor, in.position);
     const ArpcStep s{k, in, out, 0, &radio};
     arpc_step(robot, s, in.in_nest ? nest.get() : nullptr);
-    in.resources = nullptr;
+    in.resources = {};
     return out;
   }
   /// Feeds the command's target back as the mover's target (what the world does).

@@ -40,11 +40,11 @@ struct ControllerHarness : ::testing::Test {
   Command step(Controller& c, Nest& nest) {
     Command out;
     ResourceSensor sensor(grid);
-    in.resources = &sensor;
+    in.resources = ResourceScan(sensor, in.position);
     in.in_nest = in.position.norm_sq() < kNestRadius_m * kNestRadius_m;
     c.step(robot, in, in.in_nest ? &nest : nullptr, out);
     if (out.set_target) in.target = out.target;
-    in.resources = nullptr;
+    in.resources = {};
     return out;
   }
   /// Moves the robot straight at its target at 0.16 m/s (heading along the motion), one tick at

@@ -33,9 +33,9 @@ struct CpfaFixture : ::testing::Test {
   Command step() {
     Command out;
     ResourceSensor sensor(grid);
-    in.resources = &sensor;
+    in.resources = ResourceScan(sensor, in.position);
     cpfa_state_step(robot, CpfaStep{k, in, out}, in.in_nest ? &pheromones : nullptr);
-    in.resources = nullptr;
+    in.resources = {};
     return out;
   }
 };

@@ -62,13 +62,13 @@ void cpfa_departing(CpfaRobot& r, const CpfaStep& s) {
 
 bool cpfa_try_pickup(CpfaRobot& r, const CpfaStep& s) {
   const CpfaParams& p = *s.k.params;
-  const std::int32_t found = s.in.resources->first_within(s.in.position, p.food_detection_radius_m);
+  const std::int32_t found = s.in.resources.first_within(p.food_detection_radius_m);
   if (found < 0) return false;
   s.out.pickup = found;
   r.holding_food = true;
   r.update_fidelity = true;
   r.site_fidelity = s.in.position;
-  r.resource_density = 1 + s.in.resources->count_within(s.in.position, p.density_radius_m, found);
+  r.resource_density = 1 + s.in.resources.count_within(p.density_radius_m, found);
   r.state = CpfaState::kSurveying;
   s.out.go_to(kNestCentre, true);
   return true;
