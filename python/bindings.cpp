@@ -97,7 +97,7 @@ py::tuple sweep(const std::string& file, std::optional<std::string> text, const 
 
 /// Every key: (key, kind, default text, unit, range, doc), as --print-config lists them.
 std::vector<py::tuple> describe() {
-  static constexpr const char* kKinds[] = {"real", "integer", "boolean", "choice"};
+  static constexpr const char* kKinds[] = {"real", "integer", "boolean", "choice", "text"};
   std::vector<py::tuple> out;
   for (const auto& e : sf::config_entries(sf::SimConfig{}))
     out.push_back(

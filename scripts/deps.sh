@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 level=${1:-dev}
 runtime=(
   g++ make cmake ninja-build pkg-config
-  libtomlplusplus-dev libcli11-dev libfmt-dev libsqlite3-dev libcairo2-dev
+  libtomlplusplus-dev libcli11-dev libfmt-dev libsqlite3-dev libcairo2-dev libpng-dev
   python3 python3-numpy python3-scipy python3-pandas python3-matplotlib
 )
 dev=(

@@ -12,6 +12,7 @@
 
 #include "config/config_limits.h"
 #include "config/file_io.h"
+#include "config/layout_input.h"
 #include "core/hash.h"
 
 namespace sf {
@@ -156,6 +157,12 @@ class EntryCollector final : public PrefixedVisitor {
     entries.push_back({full(key), FieldKind::kChoice, std::string(names[index]), 0.0, "",
                        std::string(doc), describe_choice(names)});
   }
+  void text(std::string_view key, std::string& value, TextKind kind,
+            std::string_view doc) override {
+    const bool derived = kind == TextKind::kDerived;
+    entries.push_back({full(key), FieldKind::kText, value, 0.0, "", std::string(doc),
+                       derived ? "derived, not set" : "a file path, or \"\" for none", derived});
+  }
 
  private:
   std::string full(std::string_view key) const { return fmt::format("{}.{}", section, key); }
@@ -180,6 +187,12 @@ class OneEntryCollector final : public PrefixedVisitor {
               std::string_view) override {
     if (matches(key)) set(FieldKind::kChoice, std::string(names[index]), 0.0);
   }
+  void text(std::string_view key, std::string& value, TextKind kind, std::string_view) override {
+    if (matches(key)) {
+      set(FieldKind::kText, value, 0.0);
+      entry->derived = kind == TextKind::kDerived;
+    }
+  }
 
  private:
   void set(FieldKind kind, std::string text, double number) {
@@ -200,8 +213,9 @@ class OneEntryCollector final : public PrefixedVisitor {
 
 class FieldSetter final : public PrefixedVisitor {
  public:
-  FieldSetter(std::string_view target_key, const ConfigValue& value, std::string_view origin)
-      : target_(target_key), value_(value), origin_(origin) {}
+  FieldSetter(std::string_view target_key, const ConfigValue& value, std::string_view origin,
+              std::string_view base_folder)
+      : target_(target_key), value_(value), origin_(origin), base_(base_folder) {}
   bool found = false;
 
   void real(std::string_view key, double& field, RealRange range, std::string_view unit,
@@ -243,8 +257,28 @@ class FieldSetter final : public PrefixedVisitor {
         }
     fail(describe_choice(names));
   }
+  void text(std::string_view key, std::string& field, TextKind kind, std::string_view) override {
+    if (!matches(key)) return;
+    if (kind == TextKind::kDerived)
+      throw ConfigError(fmt::format(
+          "{}: key '{}' is derived from the content of the file its key names; set that key",
+          origin_, target_));
+    auto* s = std::get_if<std::string>(&value_);
+    if (!s) fail("a file path (a string), or \"\" for none");
+    field = s->empty() ? std::string() : resolve_path(*s);
+    path_set = true;
+  }
+  bool path_set = false;  ///< a path key was set: its file is to be (re)loaded
 
  private:
+  std::string resolve_path(const std::string& path) const {
+    namespace fs = std::filesystem;
+    const fs::path given(path);
+    const fs::path joined = given.is_absolute() || base_.empty() ? given : fs::path(base_) / given;
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(joined, ec);
+    return (ec ? joined : absolute).lexically_normal().string();
+  }
   bool matches(std::string_view key) {
     if (target_.size() != section.size() + 1 + key.size()) return false;
     if (target_.compare(0, section.size(), section) != 0 || target_[section.size()] != '.')
@@ -260,7 +294,27 @@ class FieldSetter final : public PrefixedVisitor {
   std::string target_;
   const ConfigValue& value_;
   std::string origin_;
+  std::string base_;
 };
+
+/// Loads the file a path key names into the plain data the world uses, with its digest;
+/// "" clears both. Errors name the key and the file.
+void load_path_key(SimConfig& config, std::string_view key, std::string_view origin) {
+  ResourceParams& r = config.resources;
+  try {
+    if (key == "resources.file") {
+      LoadedPoints loaded = r.file.empty() ? LoadedPoints{} : load_layout_csv(r.file);
+      r.file_points = std::move(loaded.points);
+      r.file_sha256 = std::move(loaded.sha256);
+    } else if (key == "resources.density_mask") {
+      LoadedMask loaded = r.density_mask.empty() ? LoadedMask{} : load_density_mask(r.density_mask);
+      r.mask = std::move(loaded.mask);
+      r.density_mask_sha256 = std::move(loaded.sha256);
+    }
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: key '{}': {}", origin, key, e.what()));
+  }
+}
 
 template <class Visitor>
 void visit_all(SimConfig& config, Visitor& visitor) {
@@ -315,6 +369,7 @@ ConfigValue value_from_node(const toml::node& node, std::string_view origin, std
 }
 
 void apply_table(SimConfig& config, const toml::table& root, std::string_view source) {
+  const std::string folder = config_folder(source);
   for (const auto& [section_key, section_node] : root) {
     const std::string origin = node_origin(source, section_node);
     const auto* section = section_node.as_table();
@@ -325,7 +380,7 @@ void apply_table(SimConfig& config, const toml::table& root, std::string_view so
       const std::string full = fmt::format("{}.{}", section_key.str(), key.str());
       const std::string key_origin = node_origin(source, node);
       if (!is_config_key(full)) throw ConfigError(unknown_key_message(key_origin, full));
-      set_config_value(config, full, value_from_node(node, key_origin, full), key_origin);
+      set_config_value(config, full, value_from_node(node, key_origin, full), key_origin, folder);
     }
   }
 }
@@ -354,10 +409,15 @@ bool is_config_key(std::string_view key) {
 }
 
 void set_config_value(SimConfig& config, std::string_view key, const ConfigValue& value,
-                      std::string_view origin) {
-  FieldSetter setter(key, value, origin);
+                      std::string_view origin, std::string_view base_folder) {
+  FieldSetter setter(key, value, origin, base_folder);
   visit_all(config, setter);
   if (!setter.found) throw ConfigError(unknown_key_message(origin, key));
+  if (setter.path_set) load_path_key(config, key, origin);
+}
+
+std::string config_folder(std::string_view file_path) {
+  return std::filesystem::path(std::string(file_path)).parent_path().string();
 }
 
 SimConfig parse_config_text(std::string_view toml_text, std::string_view source_name) {
@@ -408,6 +468,25 @@ void validate_config(const SimConfig& config, std::string_view origin) {
     throw ConfigError(fmt::format("{}: {}", origin, *problem));
 }
 
+namespace {
+
+/// A TOML basic string: quotes, backslashes and control characters escaped.
+std::string toml_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\')
+      out += fmt::format("\\{}", c);
+    else if (byte < 0x20 || byte == 0x7f)
+      out += fmt::format("\\u{:04x}", byte);
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 std::string config_to_toml(const SimConfig& config) {
   std::string out;
   std::string section;
@@ -418,9 +497,12 @@ std::string config_to_toml(const SimConfig& config) {
       out += fmt::format("{}[{}]\n", section.empty() ? "" : "\n", this_section);
       section = this_section;
     }
-    const std::string value = e.kind == FieldKind::kChoice ? fmt::format("\"{}\"", e.text) : e.text;
+    const bool quoted = e.kind == FieldKind::kChoice || e.kind == FieldKind::kText;
+    const std::string value = quoted ? toml_string(e.text) : e.text;
     const std::string unit = e.unit.empty() ? "" : fmt::format(" [{}]", e.unit);
-    out += fmt::format("{} = {}  #{} {}\n", e.key.substr(dot + 1), value, unit, e.doc);
+    // A derived key is a comment: the printed configuration loads back as an experiment file.
+    out += fmt::format("{}{} = {}  #{} {}\n", e.derived ? "# " : "", e.key.substr(dot + 1), value,
+                       unit, e.doc);
   }
   return out;
 }

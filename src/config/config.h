@@ -46,7 +46,8 @@ class ConfigError : public std::runtime_error {
 /// A value as written by a user (TOML or --set), before it is checked against a field.
 using ConfigValue = std::variant<bool, std::int64_t, double, std::string>;
 
-enum class FieldKind { kReal, kInteger, kBoolean, kChoice };
+/// kText: a path (stored absolute) or a derived text (`derived` set); "" = unset.
+enum class FieldKind { kReal, kInteger, kBoolean, kChoice, kText };
 
 /// One configuration key with its current value, for printing, hashing and store columns.
 struct ConfigEntry {
@@ -56,7 +57,8 @@ struct ConfigEntry {
   double number = 0.0;  ///< real, integer or boolean value (0/1); unused for choices
   std::string unit;
   std::string doc;
-  std::string range;  ///< human-readable expectation, e.g. "a real in (0, 1000] m"
+  std::string range;     ///< human-readable expectation, e.g. "a real in (0, 1000] m"
+  bool derived = false;  ///< computed by the configuration layer (a file's SHA-256), not set
 };
 
 /// Every key of the configuration in section order.
@@ -67,13 +69,21 @@ std::optional<ConfigEntry> config_entry(const SimConfig& config, std::string_vie
 bool is_config_key(std::string_view key);
 
 /// Sets one key. `origin` names where the value came from (e.g. "exp.toml:12" or
-/// "--set run.seed=x") and starts the error message.
+/// "--set run.seed=x") and starts the error message. A path key's relative value is resolved
+/// against `base_folder` (the experiment file's folder; "" = the current directory), stored
+/// absolute, and its file is loaded at once (config/layout_input.h) with its SHA-256 in the
+/// derived key beside it; "" unsets it.
 void set_config_value(SimConfig& config, std::string_view key, const ConfigValue& value,
-                      std::string_view origin);
+                      std::string_view origin, std::string_view base_folder = {});
+
+/// The folder relative paths in the file at `file_path` are resolved against ("" for a file
+/// in the current directory).
+std::string config_folder(std::string_view file_path);
 
 /// Loads defaults + an experiment file (every table = a section; unknown keys rejected).
 SimConfig load_config_file(const std::string& path);
-/// Parses TOML text (for tests and sweep files); `source_name` is used in messages.
+/// Parses TOML text (for tests and sweep files); `source_name` is used in messages and its
+/// folder resolves relative paths.
 SimConfig parse_config_text(std::string_view toml_text, std::string_view source_name);
 
 /// Applies "section.key=value" (value parsed as bool, integer, real or bare string).

@@ -59,7 +59,8 @@ std::string extras_json(const std::vector<std::pair<std::string, double>>& extra
 namespace {
 
 std::string entry_json(const ConfigEntry& entry) {
-  return entry.kind == FieldKind::kChoice ? json_string(entry.text) : entry.text;
+  const bool quoted = entry.kind == FieldKind::kChoice || entry.kind == FieldKind::kText;
+  return quoted ? json_string(entry.text) : entry.text;
 }
 
 std::string milestones_json(const Milestones& milestones) {

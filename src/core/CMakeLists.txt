@@ -1,4 +1,4 @@
-add_library(sf_core STATIC byte_io.cpp)
+add_library(sf_core STATIC byte_io.cpp sha256.cpp)
 target_include_directories(sf_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(sf_core PUBLIC cxx_std_20)
 

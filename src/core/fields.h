@@ -5,6 +5,7 @@
 // so a new parameter is declared in exactly one place.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace sf {
@@ -20,6 +21,16 @@ struct IntRange {
   std::int64_t max;
 };
 
+/// What a text field holds.
+enum class TextKind {
+  /// A file path. The configuration layer resolves a relative path (against the experiment
+  /// file's folder, or the current directory for --set) and stores it absolute; "" = unset.
+  kPath,
+  /// Derived by the configuration layer (e.g. the SHA-256 of a path's content): printed,
+  /// hashed and stored like any key, never set by a user.
+  kDerived,
+};
+
 class FieldVisitor {
  public:
   virtual ~FieldVisitor() = default;
@@ -31,6 +42,9 @@ class FieldVisitor {
   /// An enumeration stored as its index into `names`.
   virtual void choice(std::string_view key, int& index, std::span<const std::string_view> names,
                       std::string_view doc) = 0;
+  /// Text (a path, or a derived digest); see TextKind.
+  virtual void text(std::string_view key, std::string& value, TextKind kind,
+                    std::string_view doc) = 0;
 };
 
 /// Visits an `enum class` field whose enumerators are 0..names.size()-1 in `names` order.

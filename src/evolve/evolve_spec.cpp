@@ -96,7 +96,7 @@ void apply_base_section(SimConfig& base, std::string_view file, std::string_view
     const std::string key = fmt::format("{}.{}", section, name.str());
     const std::string origin = origin_of(file, value);
     check_config_key(key, origin, "trial seeds are derived from [evolve] seed; set that instead");
-    set_config_value(base, key, scalar_value(value, origin, key), origin);
+    set_config_value(base, key, scalar_value(value, origin, key), origin, config_folder(file));
   }
 }
 

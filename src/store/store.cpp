@@ -32,6 +32,7 @@ void bind_entry(SqliteStatement& statement, int index, const ConfigEntry& entry)
       statement.bind(index, std::int64_t{entry.number != 0.0});
       break;
     case FieldKind::kChoice:
+    case FieldKind::kText:
       statement.bind(index, std::string_view(entry.text));
       break;
   }

@@ -44,6 +44,7 @@ std::string_view sql_type(FieldKind kind) {
     case FieldKind::kBoolean:
       return "INTEGER";
     case FieldKind::kChoice:
+    case FieldKind::kText:
       return "TEXT";
   }
   return "TEXT";

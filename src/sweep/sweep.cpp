@@ -89,7 +89,16 @@ std::string sweep_hash(const SweepSpec& spec) {
   hash = fnv1a64(hex64(config_hash(spec.base)) + "\n", hash);
   for (const auto& axis : spec.axes) {
     hash = fnv1a64(axis.key + "=", hash);
-    for (const auto& text : axis.texts) hash = fnv1a64(text + ",", hash);
+    for (std::size_t v = 0; v < axis.texts.size(); ++v) {
+      hash = fnv1a64(axis.texts[v] + ",", hash);
+      // A path axis: the content of each file too (its digest is in the config hash), so an
+      // MPI rank that reads a different file refuses the sweep.
+      if (axis.kind == FieldKind::kText) {
+        SimConfig config = spec.base;
+        set_config_value(config, axis.key, axis.values[v], axis.origin);
+        hash = fnv1a64(hex64(config_hash(config)) + ",", hash);
+      }
+    }
     hash = fnv1a64("\n", hash);
   }
   hash = fnv1a64(fmt::format("replicates={}\nseed={}\n", spec.replicates, spec.seed), hash);
@@ -102,7 +111,7 @@ std::string axes_json(const SweepSpec& spec) {
     const auto& axis = spec.axes[a];
     out += fmt::format("{}{}: [", a ? ", " : "", json_string(axis.key));
     for (std::size_t v = 0; v < axis.texts.size(); ++v) {
-      const bool quote = axis.kind == FieldKind::kChoice;
+      const bool quote = axis.kind == FieldKind::kChoice || axis.kind == FieldKind::kText;
       out += fmt::format("{}{}", v ? ", " : "", quote ? json_string(axis.texts[v]) : axis.texts[v]);
     }
     out += "]";

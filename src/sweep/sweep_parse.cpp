@@ -65,7 +65,7 @@ void apply_base_section(SimConfig& base, std::string_view file, std::string_view
     reject_run_seed(key, origin);
     set_config_value(base, key,
                      scalar_value(value, origin, key, " (lists of values go in [sweep.axes])"),
-                     origin);
+                     origin, config_folder(file));
   }
 }
 
@@ -183,14 +183,15 @@ SweepAxis parse_axis(std::string_view file, const std::string& key, const toml::
   axis.values.reserve(elements.size());
   axis.texts.reserve(elements.size());
   for (const auto& [value, origin] : elements) {
-    set_config_value(scratch, key, value, origin);  // type and range check
+    set_config_value(scratch, key, value, origin, config_folder(file));  // type, range, file
     const ConfigEntry entry = *config_entry(scratch, key);
     const auto [where, fresh] = seen.emplace(entry.text, origin);
     if (!fresh)
       throw ConfigError(fmt::format("{}: axis '{}': value {} appears twice (first at {})", origin,
                                     key, quote_input(entry.text), where->second));
     axis.kind = entry.kind;
-    axis.values.push_back(value);
+    // A path is kept resolved (absolute), so cell_config need not know the sweep's folder.
+    axis.values.push_back(entry.kind == FieldKind::kText ? ConfigValue{entry.text} : value);
     axis.texts.push_back(entry.text);
   }
   const std::vector<std::string>& selecting = algorithm_selecting_keys();

@@ -180,6 +180,8 @@ LayoutDemand demand_of(const ResourceParams& params) {
                                           block_name(group.cluster_side) + ")"};
       }
       return {1, count + " power-law resources"};
+    case Distribution::kFile:
+      return {1, count + " resources drawn from the density mask"};
     case Distribution::kRandom:
       break;
   }
@@ -216,7 +218,131 @@ double coverable_area_m2(const LayoutGeometry& g) {
   return side * side - (nest_inside ? std::numbers::pi * kNestRadius_m * kNestRadius_m : 0.0);
 }
 
+std::string coord(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+std::string point_text(Vec2 p) { return "(" + coord(p.x) + ", " + coord(p.y) + ")"; }
+
+/// The first file position that breaks a rule (outside the square of half side F - r, inside
+/// the nest clearance, closer than 2r to an earlier row), as "file:line: ...".
+std::optional<std::string> file_points_problem(const ArenaParams& arena,
+                                               const ResourceParams& params) {
+  const LayoutPoints& points = *params.file_points;
+  const auto count = static_cast<std::int64_t>(points.positions.size());
+  if (params.count != count)
+    return "resources.count is " + num(params.count) + " but " + params.file + " has " +
+           num(count) +
+           " positions; resources.count must equal the file's rows (set "
+           "resources.count = " +
+           num(count) + ")";
+  const LayoutGeometry g = geometry_of(arena, params);
+  const double half = file_layout_half_m(arena, params);
+  SeparationGrid placed(arena.half_m(), 2.0 * g.r_m);
+  for (std::int64_t i = 0; i < count; ++i) {
+    const Vec2 p = points.positions[i];
+    const std::string where =
+        params.file + ":" + num(points.lines[i]) + ": position " + point_text(p);
+    if (!(std::abs(p.x) <= half && std::abs(p.y) <= half))
+      return where + " is outside the forage area: expected |x| and |y| <= " + coord(half) +
+             " m (a " + coord(arena.size_m) + " m arena, 0.085 m margin, item radius " +
+             coord(g.r_m) + " m)";
+    if (distance_sq(p, kNestCentre) < g.nest_clearance_sq)
+      return where + " is " + coord(std::sqrt(distance_sq(p, kNestCentre))) +
+             " m from the nest centre: expected at least nest radius + item radius = " +
+             coord(g.nest_clearance_m) + " m";
+    const std::int32_t other = placed.closer_index(p, g.separation_sq);
+    if (other >= 0)
+      return where + " is " + coord(std::sqrt(distance_sq(p, points.positions[other]))) +
+             " m from line " + num(points.lines[other]) + "'s " +
+             point_text(points.positions[other]) +
+             ": expected items at least 2 x item radius = " + coord(2.0 * g.r_m) + " m apart";
+    placed.insert(p);
+  }
+  return std::nullopt;
+}
+
+/// Which input a `file` layout uses: exactly one of resources.file and resources.density_mask.
+std::optional<std::string> file_inputs_problem(const ResourceParams& params) {
+  const bool csv = !params.file.empty();
+  const bool png = !params.density_mask.empty();
+  if (csv == png)
+    return std::string(
+               "resources.distribution = \"file\" needs exactly one of resources.file "
+               "(a CSV of positions) and resources.density_mask (a PNG), got ") +
+           (csv ? "both" : "neither");
+  if ((csv && !params.file_points) || (png && !params.mask))
+    return "resources." + std::string(csv ? "file" : "density_mask") + " " +
+           (csv ? params.file : params.density_mask) + " was not loaded";
+  if (png) {
+    std::uint64_t total = 0;
+    for (const std::uint32_t w : params.mask->weights) total += w;
+    if (total == 0)
+      return params.density_mask +
+             ": every pixel is white or transparent: expected some "
+             "dark, opaque pixels (weight = alpha x darkness)";
+  }
+  return std::nullopt;
+}
+
+/// Density mask: `count` items, each from a pixel drawn with probability proportional to its
+/// weight, uniform inside that pixel (the image stretched over +-(F - r)), re-drawn while it
+/// breaks the nest or separation rule.
+void draw_from_mask(const ArenaParams& arena, const ResourceParams& params, Rng& rng,
+                    ResourceLayout& layout) {
+  const DensityMask& mask = *params.mask;
+  std::vector<std::uint64_t> cumulative(mask.weights.size());
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < mask.weights.size(); ++i) cumulative[i] = total += mask.weights[i];
+  const LayoutGeometry g = geometry_of(arena, params);
+  const double half = file_layout_half_m(arena, params);
+  const double pixel_w = 2.0 * half / static_cast<double>(mask.width);
+  const double pixel_h = 2.0 * half / static_cast<double>(mask.height);
+  SeparationGrid placed(arena.half_m(), 2.0 * g.r_m);
+  layout.positions.reserve(static_cast<std::size_t>(params.count));
+  for (std::int64_t item = 0; item < params.count; ++item) {
+    std::int64_t draw = 0;
+    for (; draw < kMaxLayoutDraws; ++draw) {
+      const std::uint64_t ticket = rng.below(total);
+      const auto pixel = static_cast<std::int64_t>(
+          std::upper_bound(cumulative.begin(), cumulative.end(), ticket) - cumulative.begin());
+      const double column = static_cast<double>(pixel % mask.width) + rng.uniform01();
+      const double row = static_cast<double>(pixel / mask.width) + rng.uniform01();
+      const Vec2 p{-half + pixel_w * column, half - pixel_h * row};
+      if (distance_sq(p, kNestCentre) < g.nest_clearance_sq) continue;
+      if (placed.any_closer(p, g.separation_sq)) continue;
+      placed.insert(p);
+      layout.clusters.push_back({item, 1, 1});
+      layout.positions.push_back(p);
+      break;
+    }
+    if (draw == kMaxLayoutDraws)
+      throw std::invalid_argument(
+          "cannot place " + num(params.count) + " resources from the density mask " +
+          params.density_mask + ": no valid position after " + num(kMaxLayoutDraws) + " draws (" +
+          num(item) +
+          " items placed); the mask's dark area is too small or "
+          "too close to the nest, use fewer resources or a larger dark area");
+  }
+}
+
+ResourceLayout file_layout(const ArenaParams& arena, const ResourceParams& params, Rng& rng) {
+  ResourceLayout layout;
+  if (params.file_points) {
+    layout.positions = params.file_points->positions;
+    for (std::int64_t i = 0; i < params.count; ++i) layout.clusters.push_back({i, 1, 1});
+  } else {
+    draw_from_mask(arena, params, rng, layout);
+  }
+  return layout;
+}
+
 }  // namespace
+
+double file_layout_half_m(const ArenaParams& arena, const ResourceParams& params) {
+  return arena.forage_half_m() - params.item_radius_m;
+}
 
 std::vector<PowerlawGroup> powerlaw_groups(std::int64_t count) {
   std::int64_t p = 1;
@@ -255,6 +381,7 @@ ClusterPlan cluster_plan(const ResourceParams& params) {
 ResourceLayout generate_resource_layout(const ArenaParams& arena, const ResourceParams& params,
                                         Rng& rng) {
   if (auto problem = resource_layout_problem(arena, params)) throw std::invalid_argument(*problem);
+  if (params.distribution == Distribution::kFile) return file_layout(arena, params, rng);
   LayoutBuilder builder(arena, params, rng);
   switch (params.distribution) {
     case Distribution::kRandom:
@@ -278,6 +405,8 @@ ResourceLayout generate_resource_layout(const ArenaParams& arena, const Resource
       }
       break;
     }
+    case Distribution::kFile:
+      break;  // returned above
   }
   return builder.take_layout();
 }
@@ -293,6 +422,10 @@ std::optional<std::string> resource_layout_problem(const ArenaParams& arena,
   if (!(params.item_radius_m > 0.0))
     return "the resource radius must be > 0 m, got " + num(params.item_radius_m);
   if (auto problem = cluster_count_problem(params)) return problem;
+  if (params.distribution == Distribution::kFile) {
+    if (auto problem = file_inputs_problem(params)) return problem;
+    if (params.file_points) return file_points_problem(arena, params);
+  }
   const LayoutGeometry g = geometry_of(arena, params);
   const LayoutDemand demand = demand_of(params);
   const std::int64_t max_side = max_cells_per_side(g);
@@ -337,18 +470,18 @@ void SeparationGrid::insert(Vec2 p) {
   points_.push_back(p);
 }
 
-bool SeparationGrid::any_closer(Vec2 p, double min_distance_sq) const {
+std::int32_t SeparationGrid::closer_index(Vec2 p, double min_distance_sq) const {
   const int cx = cell_index(p.x);
   const int cy = cell_index(p.y);
   for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, cells_per_side_ - 1); ++y) {
     for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cells_per_side_ - 1); ++x) {
       for (std::int32_t i = head_[static_cast<std::size_t>(y) * cells_per_side_ + x]; i >= 0;
            i = next_[i]) {
-        if (distance_sq(points_[i], p) < min_distance_sq) return true;
+        if (distance_sq(points_[i], p) < min_distance_sq) return i;
       }
     }
   }
-  return false;
+  return -1;
 }
 
 }  // namespace sf

@@ -3,8 +3,10 @@
 // IsOutOfBounds; reference/cpfa-argos.md §4.3): random, clustered and power-law. Items sit on
 // a 3r grid inside each block, at least 2r from every other item and nest radius + r from the
 // nest centre, with block anchors drawn uniformly in the forage range and re-drawn until the
-// whole block is valid. Deviations (bounded retries, partial clusters, N = 1 power law, the
-// power-law fallback anchor) are listed in docs/fidelity.md, "Resource layouts".
+// whole block is valid. A fourth layout, `file`, takes the positions of a CSV or draws them
+// from a density mask (both loaded by the configuration layer, handed over as plain data) under
+// the same separation and nest rules. Deviations (bounded retries, partial clusters, N = 1 power
+// law, the power-law fallback anchor) are listed in docs/fidelity.md, "Resource layouts".
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,6 +80,10 @@ std::vector<Vec2> generate_resources(const ArenaParams& arena, const ResourcePar
 std::optional<std::string> resource_layout_problem(const ArenaParams& arena,
                                                    const ResourceParams& params);
 
+/// Distribution file: the half side of the square every item centre must lie in (the item's
+/// disk inside the forage range: F - r), and over which a density mask is stretched.
+double file_layout_half_m(const ArenaParams& arena, const ResourceParams& params);
+
 /// Incremental set of points answering "is any stored point closer than d?" in O(1), for
 /// rejection sampling. Points are expected in [-half_extent_m, half_extent_m]^2 (others land
 /// in the border cells and are still found).
@@ -87,7 +93,11 @@ class SeparationGrid {
   void insert(Vec2 p);
   /// True if a stored point q has distance_sq(p, q) < min_distance_sq, where min_distance_sq
   /// is at most the square of the construction's min_distance_m.
-  bool any_closer(Vec2 p, double min_distance_sq) const;
+  bool any_closer(Vec2 p, double min_distance_sq) const {
+    return closer_index(p, min_distance_sq) >= 0;
+  }
+  /// The insertion index of a stored point closer than that (the first one found), or -1.
+  std::int32_t closer_index(Vec2 p, double min_distance_sq) const;
   std::size_t size() const { return points_.size(); }
 
  private:
