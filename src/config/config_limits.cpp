@@ -32,6 +32,14 @@ std::optional<std::string> memory_problem(const SimConfig& c) {
       culprit, bytes / 1e9, kMaxRunMemoryBytes / 1e9);
 }
 
+/// The key a layout problem is blamed on: the file a `file` layout reads, else the count.
+std::string_view layout_key(const ResourceParams& r) {
+  if (r.distribution != Distribution::kFile) return "resources.count";
+  if (!r.file.empty() && r.density_mask.empty()) return "resources.file";
+  if (!r.density_mask.empty() && r.file.empty()) return "resources.density_mask";
+  return "resources.distribution";
+}
+
 }  // namespace
 
 double robot_ticks(const SimConfig& c) {
@@ -65,7 +73,7 @@ std::optional<std::string> config_problem(const SimConfig& c) {
   if (auto problem = memory_problem(c)) return problem;
   if (auto problem = algorithm_problem(c, run_budget(c))) return problem;
   if (auto problem = resource_layout_problem(c.arena, c.resources))
-    return fmt::format("key 'resources.count': {}", *problem);
+    return fmt::format("key '{}': {}", layout_key(c.resources), *problem);
   if (auto problem =
           start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m, c.arena))
     return fmt::format("key 'swarm.robots': {}", *problem);

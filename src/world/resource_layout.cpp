@@ -223,7 +223,11 @@ std::string coord(double value) {
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
 }
-std::string point_text(Vec2 p) { return "(" + coord(p.x) + ", " + coord(p.y) + ")"; }
+std::string point_text(Vec2 p) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "(%.6g, %.6g)", p.x, p.y);
+  return buffer;
+}
 
 /// The first file position that breaks a rule (outside the square of half side F - r, inside
 /// the nest clearance, closer than 2r to an earlier row), as "file:line: ...".
@@ -245,7 +249,7 @@ std::optional<std::string> file_points_problem(const ArenaParams& arena,
     const std::string where =
         params.file + ":" + num(points.lines[i]) + ": position " + point_text(p);
     if (!(std::abs(p.x) <= half && std::abs(p.y) <= half))
-      return where + " is outside the forage area: expected |x| and |y| <= " + coord(half) +
+      return where + " is outside the forage area: expected x and y within +-" + coord(half) +
              " m (a " + coord(arena.size_m) + " m arena, 0.085 m margin, item radius " +
              coord(g.r_m) + " m)";
     if (distance_sq(p, kNestCentre) < g.nest_clearance_sq)

@@ -13,7 +13,7 @@ trap 'chmod -R u+w "$work" 2>/dev/null; rm -rf "$work"' EXIT
 # --- the shared inputs: the corpus files plus generated result stores ----------------------
 base=$work/base
 mkdir -p "$base/store" "$base/special"
-cp -r "$corpus/exp" "$corpus/sweep" "$corpus/csv" "$corpus/evolve" "$base/"
+cp -r "$corpus/exp" "$corpus/sweep" "$corpus/csv" "$corpus/evolve" "$corpus/layout" "$base/"
 make_stores() {
   cd "$base/store" || exit 1
   "$bin" sweep ../sweep/good.toml --db good.sqlite --quiet 2> /dev/null &&

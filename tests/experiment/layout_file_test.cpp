@@ -264,8 +264,8 @@ TEST_F(LayoutFile, EveryRuleHasAOneLineErrorNamingFileLineAndExpectation) {
   expect_error(exp("only_header.csv", 1), "only_header.csv: no positions");
   write("out.csv", "x_m,y_m\n1,1\n0,-6.9\n");
   expect_error(exp("out.csv", 2),
-               "out.csv:3: position (0, -6.9) is outside the forage area: expected |x| and |y| "
-               "<= 6.865 m");
+               "out.csv:3: position (0, -6.9) is outside the forage area: expected x and y within "
+               "+-6.865 m");
   write("nest.csv", "x_m,y_m\n1,1\n0.1,-0.2\n");
   expect_error(exp("nest.csv", 2), "nest.csv:3: position (0.1, -0.2) is 0.223607 m from the nest");
   write("close.csv", "x_m,y_m\n1,1\n# gap\n2,2\n1.05,1.0\n");
