@@ -48,7 +48,8 @@ RunResult sample_result(std::int64_t seed) {
 }
 
 std::string sql_type_of(FieldKind kind) {
-  return kind == FieldKind::kReal ? "real" : kind == FieldKind::kChoice ? "text" : "integer";
+  if (kind == FieldKind::kReal) return "real";
+  return kind == FieldKind::kChoice || kind == FieldKind::kText ? "text" : "integer";
 }
 
 TEST(StoreRoundTrip, RunRowHoldsEveryConfigKeyTyped) {
@@ -83,7 +84,8 @@ TEST(StoreRoundTrip, RunRowHoldsEveryConfigKeyTyped) {
     const std::string column = sql_identifier(entry.key);
     EXPECT_EQ(query_text(db, "SELECT typeof(" + column + ") FROM runs"), sql_type_of(entry.kind))
         << entry.key;
-    if (entry.kind == FieldKind::kChoice || entry.kind == FieldKind::kInteger) {
+    if (entry.kind == FieldKind::kChoice || entry.kind == FieldKind::kInteger ||
+        (entry.kind == FieldKind::kText && !entry.text.empty())) {
       EXPECT_EQ(query_text(db, "SELECT " + column + " FROM runs"), entry.text) << entry.key;
     }
   }
