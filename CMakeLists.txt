@@ -68,6 +68,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# libpng decodes resource density masks in src/config (the world floor must not need cairo).
+pkg_check_modules(LIBPNG IMPORTED_TARGET libpng)
+if(NOT LIBPNG_FOUND)
+  message(FATAL_ERROR "libpng not found: install the Debian package libpng-dev (scripts/deps.sh)")
+endif()
 find_package(CLI11 CONFIG REQUIRED)
 # pugixml reads ARGoS experiment files (swarmforage import-argos, src/argos_import).
 find_package(pugixml CONFIG QUIET)

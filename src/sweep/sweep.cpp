@@ -60,12 +60,28 @@ SimConfig cell_config(const SweepSpec& spec, std::int64_t cell_index) {
   return config;
 }
 
+namespace {
+
+/// What value v of axis a contributes to run seeds: its canonical text, or for a path axis the
+/// SHA-256 of the file's content (the derived key beside it), so that the seeds do not depend
+/// on where the files sit (paths are stored resolved).
+std::string seed_text(const SweepSpec& spec, std::size_t a, std::size_t v) {
+  const SweepAxis& axis = spec.axes[a];
+  if (axis.kind != FieldKind::kText) return axis.texts[v];
+  SimConfig config = spec.base;
+  set_config_value(config, axis.key, axis.values[v], axis.origin);
+  const auto digest = config_entry(config, axis.key + "_sha256");
+  return digest ? "sha256:" + digest->text : axis.texts[v];
+}
+
+}  // namespace
+
 std::int64_t run_seed(const SweepSpec& spec, std::int64_t cell_index, std::int64_t replicate) {
   const auto indices = cell_value_indices(spec, cell_index);
   std::uint64_t layout = fnv1a64("swarmforage-run-seed-v1\n");
   for (std::size_t a = 0; a < spec.axes.size(); ++a)
     if (spec.axes[a].enters_seed)
-      layout = fnv1a64(spec.axes[a].key + "=" + spec.axes[a].texts[indices[a]] + "\n", layout);
+      layout = fnv1a64(spec.axes[a].key + "=" + seed_text(spec, a, indices[a]) + "\n", layout);
   const std::uint64_t seed = mix_seed(static_cast<std::uint64_t>(spec.seed), layout,
                                       static_cast<std::uint64_t>(replicate));
   return static_cast<std::int64_t>(seed & 0x7fff'ffff'ffff'ffffULL);  // run.seed is >= 0
@@ -107,7 +123,16 @@ std::string sweep_hash(const SweepSpec& spec) {
     // A key of the cell list is marked (a sweep without one hashes as before).
     if (axis.group >= 0) hash = fnv1a64("cells:", hash);
     hash = fnv1a64(axis.key + "=", hash);
-    for (const auto& text : axis.texts) hash = fnv1a64(text + ",", hash);
+    for (std::size_t v = 0; v < axis.texts.size(); ++v) {
+      hash = fnv1a64(axis.texts[v] + ",", hash);
+      // A path axis: the content of each file too (its digest is in the config hash), so an
+      // MPI rank that reads a different file refuses the sweep.
+      if (axis.kind == FieldKind::kText) {
+        SimConfig config = spec.base;
+        set_config_value(config, axis.key, axis.values[v], axis.origin);
+        hash = fnv1a64(hex64(config_hash(config)) + ",", hash);
+      }
+    }
     hash = fnv1a64("\n", hash);
   }
   hash = fnv1a64(fmt::format("replicates={}\nseed={}\n", spec.replicates, spec.seed), hash);
@@ -124,7 +149,7 @@ std::string axes_json(const SweepSpec& spec) {
     for (const std::string& text : axis.texts)
       if (std::find(listed.begin(), listed.end(), text) == listed.end()) listed.push_back(text);
     for (std::size_t v = 0; v < listed.size(); ++v) {
-      const bool quote = axis.kind == FieldKind::kChoice;
+      const bool quote = axis.kind == FieldKind::kChoice || axis.kind == FieldKind::kText;
       out += fmt::format("{}{}", v ? ", " : "", quote ? json_string(listed[v]) : listed[v]);
     }
     out += "]";
