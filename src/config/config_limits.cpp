@@ -7,6 +7,7 @@
 
 #include "motion/physics.h"
 #include "sim/algorithms.h"
+#include "world/failures.h"
 #include "world/resource_layout.h"
 #include "world/start_placement.h"
 
@@ -69,6 +70,7 @@ std::optional<std::string> config_problem(const SimConfig& c) {
   if (auto problem =
           start_placement_problem(c.swarm.robots, c.swarm.placement, c.swarm.spacing_m, c.arena))
     return fmt::format("key 'swarm.robots': {}", *problem);
+  if (auto problem = failure_problem(c.failures, c.swarm.robots)) return problem;
   // Two neighbours jittered toward each other must not overlap: 2 sqrt(2) jitter of the gap.
   if (c.swarm.placement != Placement::kRandom &&
       2.0 * std::sqrt(2.0) * c.swarm.jitter_m >= c.swarm.spacing_m - 2.0 * kRobotRadius_m)

@@ -88,6 +88,24 @@ std::string events_json(const std::vector<ResourceEvent>& events) {
   return out + "]";
 }
 
+std::string failures_json(const std::vector<FailureEvent>& failures) {
+  static constexpr std::string_view kCarry[] = {"none", "dropped", "lost"};
+  std::string out = "[";
+  for (size_t i = 0; i < failures.size(); ++i) {
+    const auto& f = failures[i];
+    out += fmt::format(
+        "{}{{\"time_s\": {}, \"robot\": {}, \"x_m\": {}, \"y_m\": {}, \"resource\": {}, "
+        "\"carried\": \"{}\"",
+        i ? ", " : "", json_number(f.time_s), f.robot, json_number(f.position.x),
+        json_number(f.position.y), f.resource, kCarry[static_cast<size_t>(f.carry)]);
+    if (f.carry == FailedCarry::kDropped)
+      out += fmt::format(", \"resource_x_m\": {}, \"resource_y_m\": {}",
+                         json_number(f.resource_position.x), json_number(f.resource_position.y));
+    out += "}";
+  }
+  return out + "]";
+}
+
 }  // namespace
 
 std::string config_json(const SimConfig& config) {
@@ -124,6 +142,9 @@ std::string run_result_json(const SimConfig& config, const RunResult& result) {
   out += fmt::format("  \"pickups_s\": {},\n", times_json(result.pickup_times_s()));
   out += fmt::format("  \"deliveries_s\": {},\n", times_json(result.delivery_times_s()));
   out += fmt::format("  \"events\": {},\n", events_json(result.events));
+  // Only with failures on, so that a run without them prints what it always printed.
+  if (config.failures.enabled())
+    out += fmt::format("  \"failures\": {},\n", failures_json(result.failures));
   out += fmt::format("  \"extras\": {}\n}}\n", extras_json(result.extras));
   return out;
 }

@@ -34,6 +34,7 @@ enum class StreamPurpose : std::uint64_t {
   kPlacement = 4,  ///< robot start placement
   kMotion = 5,     ///< destination noise etc.
   kEvolve = 6,     ///< genetic algorithm of `swarmforage evolve` (operators, trial seeds)
+  kFailure = 11,   ///< robot failure times (index = robot id; the schedule: world/failures.h)
 };
 
 __extension__ typedef unsigned __int128 Uint128;  // GCC/Clang extension, for Lemire's method

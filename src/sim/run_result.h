@@ -22,6 +22,19 @@ struct ResourceEvent {
   Vec2 position;          ///< robot position at the event
 };
 
+/// What became of the resource a robot carried when it failed (failures.carried).
+enum class FailedCarry : std::uint8_t { kNone, kDropped, kLost };
+
+/// A robot that stopped for good (docs/failures.md).
+struct FailureEvent {
+  double time_s;
+  std::int32_t robot;
+  Vec2 position;           ///< where it stopped
+  std::int32_t resource;   ///< the resource it carried, or -1
+  FailedCarry carry;       ///< dropped or lost (kNone if it carried nothing)
+  Vec2 resource_position;  ///< where a dropped resource lies now
+};
+
 inline constexpr int kMilestoneCount = 10;
 
 /// One sample of a run's time series (sim/timeseries.h).
@@ -55,12 +68,14 @@ struct RunResult {
   std::int64_t ticks = 0;
   std::int64_t collected = 0;  ///< delivered to the nest
   std::int64_t picked_up = 0;
-  std::vector<ResourceEvent> events;  ///< pickups and deliveries in time order
-  Milestones pickup_milestones_s{};   ///< time at which 10%, 20%, ... had been picked up
+  std::vector<ResourceEvent> events;   ///< pickups and deliveries in time order
+  std::vector<FailureEvent> failures;  ///< robot failures in time order (docs/failures.md)
+  Milestones pickup_milestones_s{};    ///< time at which 10%, 20%, ... had been picked up
   Milestones delivery_milestones_s{};
   std::optional<double> last_pickup_s;
-  std::optional<double> completion_s;  ///< last delivery, if every resource was delivered
-  double wall_s = 0.0;                 ///< measured by the caller; the only non-deterministic field
+  /// Last delivery, if every resource that still exists (not lost by a failure) was delivered.
+  std::optional<double> completion_s;
+  double wall_s = 0.0;  ///< measured by the caller; the only non-deterministic field
   /// Algorithm telemetry (e.g. ARPC cluster counts), in insertion order, for --json and the store.
   std::vector<std::pair<std::string, double>> extras;
   TimeSeries timeseries;  ///< filled by sim/timeseries.h when asked for; empty otherwise

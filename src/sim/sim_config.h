@@ -3,8 +3,8 @@
 // in-class defaults (= the paper's Experiment II setup with CPFA). A run is a pure
 // function of this and its seed (run.seed). Parsing lives in config/.
 //
-// The sections: swarm, arena, resources, run, motion, then each algorithm's own section in
-// registry order (sim/registry.h), held as a tuple: config.params<CpfaParams>().
+// The sections: swarm, arena, resources, run, motion, failures, then each algorithm's own section
+// in registry order (sim/registry.h), held as a tuple: config.params<CpfaParams>().
 #include <array>
 #include <cstdint>
 #include <string>
@@ -16,6 +16,7 @@
 #include "core/fields.h"
 #include "motion/motion_params.h"
 #include "sim/registry.h"
+#include "world/failures.h"
 #include "world/start_placement.h"
 #include "world/world_params.h"
 
@@ -98,6 +99,7 @@ struct SimConfig {
   ResourceParams resources;
   RunParams run;
   MotionParams motion;
+  FailureParams failures;       ///< robot failures (world/failures.h); off by default
   Registry::Params algorithms;  ///< each algorithm's own section, in registry order
 
   /// The section of an algorithm's parameters, e.g. params<ArpcParams>().
@@ -119,6 +121,7 @@ struct SimConfig {
     fn("resources", resources);
     fn("run", run);
     fn("motion", motion);
+    fn("failures", failures);
     Registry::for_each([&](auto row) {
       using Row = typename decltype(row)::type;
       fn(Row::section, params<typename Row::Params>());

@@ -18,6 +18,7 @@ struct RobotSnapshot {
   bool carrying = false;
   bool has_target = false;
   Vec2 target;
+  bool failed = false;  ///< stopped for good (docs/failures.md)
 };
 
 struct Snapshot {

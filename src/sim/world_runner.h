@@ -4,7 +4,7 @@
 // (sim/registry.h) in sim/simulation.cpp.
 //
 // Tick phases (docs/architecture.md):
-//   1. advance the clock
+//   1. advance the clock; robots whose failure time has come stop for good (docs/failures.md)
 //   2. move: apply last tick's wheel commands, resolve contacts, re-index robots
 //   3. nest pre-step (e.g. pheromone decay)
 //   4. controllers, each robot in id order: sense -> controller step -> apply command
@@ -68,6 +68,7 @@ class WorldRunner {
  private:
   void tick() {
     world_.advance_clock();
+    world_.fail_due_robots();
     world_.move_robots();
     nest_.pre_step(world_.clock);
     decide_all();
@@ -80,18 +81,32 @@ class WorldRunner {
 
   /// Phase 4. A controller may declare robots idle this tick (`idle(robot, clock)`: its step
   /// would do nothing, e.g. CPFA's SEARCHING between half-second ticks); those are skipped,
-  /// choosing them without a branch per robot.
+  /// choosing them without a branch per robot. Failed robots are skipped too, with the check
+  /// made once per tick while none has failed.
   void decide_all() {
+    if (world_.any_failed())
+      decide_all_of<true>();
+    else
+      decide_all_of<false>();
+  }
+
+  template <bool kSkipFailed>
+  void decide_all_of() {
     const std::uint32_t n = world_.robot_count();
+    const auto live = [&](std::uint32_t i) {
+      if constexpr (kSkipFailed) return world_.failed[i] == 0;
+      return true;
+    };
     if constexpr (requires(const C& c) { c.idle(0u, world_.clock); }) {
       std::uint32_t active = 0;
       for (std::uint32_t i = 0; i < n; ++i) {
         active_robots_[active] = i;
-        active += !controller_.idle(i, world_.clock);
+        active += !controller_.idle(i, world_.clock) & live(i);
       }
       for (std::uint32_t k = 0; k < active; ++k) decide(active_robots_[k]);
     } else {
-      for (std::uint32_t i = 0; i < n; ++i) decide(i);
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (live(i)) decide(i);
     }
   }
 

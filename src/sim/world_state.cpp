@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "motion/physics.h"
+#include "world/failures.h"
 #include "world/resource_layout.h"
 #include "world/start_placement.h"
 #include "world/world_params.h"
@@ -25,6 +26,20 @@ std::vector<double> carry_durations_s(const std::vector<ResourceEvent>& events) 
       durations.push_back(e.time_s - picked_at_s[id]);
   }
   return durations;
+}
+
+/// The first pickup time of each resource picked up, in time order.
+std::vector<double> first_pickup_times_s(const std::vector<ResourceEvent>& events) {
+  std::vector<std::uint8_t> seen;
+  std::vector<double> times;
+  for (const auto& e : events) {
+    if (e.kind != EventKind::kPickup) continue;
+    const auto id = static_cast<std::size_t>(e.resource);
+    if (seen.size() <= id) seen.resize(id + 1, 0);
+    if (!seen[id]) times.push_back(e.time_s);
+    seen[id] = 1;
+  }
+  return times;
 }
 
 double median_of(std::vector<double> values) {
@@ -68,6 +83,7 @@ constexpr size_t kAllPairsMaxRobots = 32;
 // Telemetry: two bodies count as touching when their gap is below this (a contact solver
 // leaves touching bodies a hair apart or overlapping).
 constexpr double kTouchingGap_m = 0.002;
+constexpr double kResourceCell_m = 0.5;  ///< cell of the resource grid
 }  // namespace
 
 WorldState::WorldState(const SimConfig& config)
@@ -89,7 +105,7 @@ WorldState::WorldState(const SimConfig& config)
   Rng layout_rng(seed, StreamPurpose::kLayout);
   resource_positions = generate_resources(config.arena, config.resources, layout_rng);
   const double half = config.arena.half_m();
-  resource_grid.rebuild(resource_positions, 0.5, {{-half, -half}, {half, half}});
+  resource_grid.rebuild(resource_positions, kResourceCell_m, {{-half, -half}, {half, half}});
 
   Rng placement_rng(seed, StreamPurpose::kPlacement);
   const auto poses = start_poses(config.swarm.robots, config.swarm.placement,
@@ -106,6 +122,9 @@ WorldState::WorldState(const SimConfig& config)
   const size_t n = positions.size();
   movers.assign(n, MoverState{});  // target = nest centre, nest tolerances
   carried.assign(n, -1);
+  failed.assign(n, 0);
+  live_robots_ = static_cast<std::uint32_t>(n);
+  schedule_failures(failure_times_s(config.failures, config.swarm.robots, seed));
   applied_wheels_.assign(n, Primitive::kStop);
   solver_index_.assign(n, -1);
   touching_.assign(n, 0);
@@ -149,7 +168,74 @@ void WorldState::find_neighbours() {
 bool WorldState::finished(const RunParams& run) const {
   const auto total = static_cast<std::int64_t>(resource_positions.size());
   if (run.stop_after_pickups > 0 && picked_up >= run.stop_after_pickups) return true;
-  return run.end_condition == EndCondition::kLastPickup ? picked_up >= total : delivered >= total;
+  if (live_robots_ == 0) return true;  // every robot failed: nothing can change any more
+  // A dropped resource is on the floor again; a lost one no longer exists.
+  return run.end_condition == EndCondition::kLastPickup ? picked_up - dropped >= total
+                                                        : delivered + lost >= total;
+}
+
+void WorldState::schedule_failures(const std::vector<double>& times_s) {
+  const auto tps = static_cast<double>(clock.ticks_per_second);
+  for (std::uint32_t i = 0; i < times_s.size(); ++i) {
+    // The first tick whose time is at or after the failure time (tick 1 is the first).
+    if (!(times_s[i] * tps < static_cast<double>(INT64_MAX / 2))) continue;  // never
+    const auto tick =
+        std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(times_s[i] * tps)));
+    failure_queue_.emplace_back(tick, i);
+  }
+  // Latest first, and among equal ticks the highest id first: robots fail in id order.
+  std::sort(failure_queue_.begin(), failure_queue_.end(), std::greater<>());
+  next_failure_tick_ = failure_queue_.empty() ? INT64_MAX : failure_queue_.back().first;
+}
+
+void WorldState::fail_robots_due() {
+  while (!failure_queue_.empty() && failure_queue_.back().first <= clock.tick) {
+    fail_robot(failure_queue_.back().second);
+    failure_queue_.pop_back();
+  }
+  next_failure_tick_ = failure_queue_.empty() ? INT64_MAX : failure_queue_.back().first;
+}
+
+void WorldState::fail_robot(std::uint32_t robot) {
+  failed[robot] = 1;
+  --live_robots_;
+  // Wheels at 0 from this tick on, without the drive's one-tick lag: it stops where it is.
+  mover_stop(movers[robot]);
+  movers[robot].wheels = Primitive::kStop;
+  applied_wheels_[robot] = Primitive::kStop;
+  FailureEvent event{clock.time_s,       static_cast<std::int32_t>(robot),
+                     positions[robot],   carried[robot],
+                     FailedCarry::kNone, {}};
+  if (carried[robot] >= 0) {
+    if (config_.failures.carried == CarriedOnFailure::kLose) {
+      event.carry = FailedCarry::kLost;
+      ++lost;
+    } else {
+      // In front of the robot, where its gripper held it: at its centre, under its body, no
+      // other robot could come near enough to sense it.
+      const double reach_m = kRobotRadius_m + config_.resources.item_radius_m;
+      const double limit_m = config_.arena.half_m() - config_.resources.item_radius_m;
+      Vec2 at = positions[robot] + heading_dirs[robot] * reach_m;
+      at = {std::clamp(at.x, -limit_m, limit_m), std::clamp(at.y, -limit_m, limit_m)};
+      return_to_floor(carried[robot], at);
+      event.carry = FailedCarry::kDropped;
+      event.resource_position = at;
+      ++dropped;
+    }
+    carried[robot] = -1;
+  }
+  failures.push_back(event);
+}
+
+void WorldState::return_to_floor(std::int32_t resource, Vec2 position) {
+  std::vector<UniformGrid::Index> off_floor;
+  for (UniformGrid::Index i = 0; i < resource_grid.size(); ++i)
+    if (!resource_grid.contains(i) && i != static_cast<UniformGrid::Index>(resource))
+      off_floor.push_back(i);
+  resource_positions[static_cast<std::size_t>(resource)] = position;
+  const double half = config_.arena.half_m();
+  resource_grid.rebuild(resource_positions, kResourceCell_m, {{-half, -half}, {half, half}});
+  for (const UniformGrid::Index i : off_floor) resource_grid.remove(i);
 }
 
 void WorldState::advance_clock() {
@@ -259,6 +345,15 @@ void WorldState::apply_command(std::uint32_t robot, const Command& command) {
 }
 
 void WorldState::step_movers() {
+  // The failure check is made once per tick: without failures the loop is the plain one.
+  if (any_failed())
+    step_movers_of<true>();
+  else
+    step_movers_of<false>();
+}
+
+template <bool kSkipFailed>
+void WorldState::step_movers_of() {
   const MoverConstants& mover = mover_;
   // Most robots, most ticks: nothing within proximity reach and a primitive still running,
   // which only counts down. That case is done here for all robots without a branch (which
@@ -267,6 +362,8 @@ void WorldState::step_movers() {
   // mover_step_general's paths without an obstacle) and robots that sense a neighbour.
   std::uint32_t sensing = 0, expiring = 0, planning = 0, popping = 0;
   for (std::uint32_t i = 0; i < robot_count(); ++i) {
+    if constexpr (kSkipFailed)
+      if (failed[i]) continue;  // wheels stay at 0; nothing plans or avoids any more
     MoverState& m = movers[i];
     const bool senses = in_reach_.any(i);
     const bool stopped = m.current == Primitive::kStop;
@@ -321,6 +418,7 @@ Snapshot WorldState::snapshot() const {
     r.position = positions[i];
     r.heading_rad = headings_rad[i];
     r.carrying = carried[i] >= 0;
+    r.failed = failed[i] != 0;
     r.has_target = true;
     r.target = movers[i].target;
   }
@@ -336,12 +434,15 @@ RunResult WorldState::result() const {
   r.collected = delivered;
   r.picked_up = picked_up;
   r.events = events;
+  r.failures = failures;
   const auto pickups = r.pickup_times_s();
   const auto deliveries = r.delivery_times_s();
-  r.pickup_milestones_s = compute_milestones(pickups, r.resources);
+  // A dropped resource picked up again counts once, at its first pickup.
+  r.pickup_milestones_s =
+      compute_milestones(dropped > 0 ? first_pickup_times_s(events) : pickups, r.resources);
   r.delivery_milestones_s = compute_milestones(deliveries, r.resources);
   if (!pickups.empty()) r.last_pickup_s = pickups.back();
-  if (delivered == r.resources && !deliveries.empty()) r.completion_s = deliveries.back();
+  if (delivered + lost == r.resources && !deliveries.empty()) r.completion_s = deliveries.back();
   return r;
 }
 
@@ -354,6 +455,12 @@ void WorldState::append_motion_extras(std::vector<std::pair<std::string, double>
   const auto carry = carry_durations_s(events);
   extras.emplace_back("carry_median_s", carry.empty() ? std::nan("") : median_of(carry));
   extras.emplace_back("carry_mean_s", carry.empty() ? std::nan("") : mean_of(carry));
+  // Only with the failures section on, so runs without failures keep their extras.
+  if (config_.failures.enabled()) {
+    extras.emplace_back("robots_failed", static_cast<double>(failures.size()));
+    extras.emplace_back("resources_dropped", static_cast<double>(dropped));
+    extras.emplace_back("resources_lost", static_cast<double>(lost));
+  }
 }
 
 }  // namespace sf

@@ -32,6 +32,14 @@ class WorldState {
   bool finished(const RunParams& run) const;
 
   void advance_clock();
+  /// Failure phase (docs/failures.md): the robots whose failure time has come stop for good.
+  /// One comparison per tick when none is due.
+  void fail_due_robots() {
+    if (clock.tick >= next_failure_tick_) fail_robots_due();
+  }
+  /// True once some robot has failed: the controller and mover phases then skip failed robots.
+  bool any_failed() const { return live_robots_ < robot_count(); }
+  std::uint32_t live_robots() const { return live_robots_; }
   /// Physics phase: wheel commands of the last tick, contacts, spatial re-index.
   void move_robots();
   /// Applies a controller command: pickup, delivery, stop, new target.
@@ -68,6 +76,7 @@ class WorldState {
   std::vector<Vec2> heading_dirs;  ///< (cos, sin) of headings_rad
   std::vector<MoverState> movers;
   std::vector<std::int32_t> carried;  ///< resource id or -1
+  std::vector<std::uint8_t> failed;   ///< 1 once the robot has failed (docs/failures.md)
   // Resources (index = resource id, fixed layout).
   std::vector<Vec2> resource_positions;
   UniformGrid resource_grid;  ///< live = still on the floor
@@ -75,8 +84,19 @@ class WorldState {
   std::int64_t picked_up = 0;
   std::int64_t delivered = 0;
   std::vector<ResourceEvent> events;
+  std::vector<FailureEvent> failures;
+  std::int64_t dropped = 0;  ///< resources put back on the floor by a failed robot
+  std::int64_t lost = 0;     ///< resources removed from the run with a failed robot
 
  private:
+  template <bool kSkipFailed>
+  void step_movers_of();
+  void schedule_failures(const std::vector<double>& times_s);
+  void fail_robots_due();
+  void fail_robot(std::uint32_t robot);
+  /// Puts `resource` back on the floor at `position` (the grid supports only removal, so it
+  /// is rebuilt with the others' removals: a rare event).
+  void return_to_floor(std::int32_t resource, Vec2 position);
   /// True once some robot has moved half the Verlet skin since the list was built.
   bool neighbours_stale() const;
   void apply_command(std::uint32_t robot, const Command& command);
@@ -117,6 +137,10 @@ class WorldState {
   double robot_cell_m_;
   double neighbour_radius_m_;
   Rng motion_rng_;
+  // Failures: (tick, robot) still to come, latest first, so the next is at the back.
+  std::vector<std::pair<std::int64_t, std::uint32_t>> failure_queue_;
+  std::int64_t next_failure_tick_ = INT64_MAX;
+  std::uint32_t live_robots_ = 0;
 };
 
 }  // namespace sf

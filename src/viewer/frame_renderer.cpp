@@ -227,6 +227,15 @@ void draw_robot(const Ctx& c, const RecRobot& b, bool selected) {
     set_named(cr, "carry");
     cairo_fill(cr);
   }
+  if (b.failed) {  // a cross over the body: stopped for good
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, std::max(1.0, r * 0.3));
+    cairo_move_to(cr, px - r, py - r);
+    cairo_line_to(cr, px + r, py + r);
+    cairo_move_to(cr, px + r, py - r);
+    cairo_line_to(cr, px - r, py + r);
+    cairo_stroke(cr);
+  }
 }
 
 void draw_target(const Ctx& c) {

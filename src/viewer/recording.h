@@ -47,7 +47,8 @@ struct RecRobot {
   std::uint8_t state = 0;
   bool carrying = false;
   bool has_target = false;
-  QPoint target;  ///< (0,0) when !has_target
+  QPoint target;        ///< (0,0) when !has_target
+  bool failed = false;  ///< stopped for good (docs/failures.md)
   bool operator==(const RecRobot&) const = default;
 };
 

@@ -16,6 +16,7 @@ namespace {
 constexpr std::uint8_t kCarryingFlag = 1 << 0;
 constexpr std::uint8_t kTargetFlag = 1 << 1;
 constexpr std::uint8_t kSameTargetFlag = 1 << 2;  ///< target as in the previous sample
+constexpr std::uint8_t kFailedFlag = 1 << 3;      ///< the robot has failed (docs/failures.md)
 constexpr std::uint64_t kMaxRobots = 10'000'000;
 constexpr std::size_t kMaxStates = 256;  ///< a robot's state is one byte
 
@@ -31,7 +32,7 @@ void encode_robots(const std::vector<RecRobot>& robots, const std::vector<RecRob
     out.u8(r.heading);
     out.u8(r.state);
     out.u8((r.carrying ? kCarryingFlag : 0) | (r.has_target ? kTargetFlag : 0) |
-           (same_target ? kSameTargetFlag : 0));
+           (same_target ? kSameTargetFlag : 0) | (r.failed ? kFailedFlag : 0));
     if (r.has_target && !same_target) write_item(out, r.target);
   }
 }
@@ -48,6 +49,7 @@ void decode_robots(ByteReader& in, std::vector<RecRobot>& robots) {
     const std::uint8_t flags = in.u8();
     r.carrying = (flags & kCarryingFlag) != 0;
     r.has_target = (flags & kTargetFlag) != 0;
+    r.failed = (flags & kFailedFlag) != 0;
     if (!r.has_target) {
       r.target = {};
     } else if (flags & kSameTargetFlag) {
@@ -153,7 +155,7 @@ RecSample quantise_snapshot(const Snapshot& s, const RecScene& scene) {
   for (const RobotSnapshot& r : s.robots) {
     out.robots.push_back({quantise(r.position, quantum_m), quantise_heading(r.heading_rad), r.state,
                           r.carrying, r.has_target,
-                          r.has_target ? quantise(r.target, quantum_m) : QPoint{}});
+                          r.has_target ? quantise(r.target, quantum_m) : QPoint{}, r.failed});
   }
   if (s.layers.size() != scene.layers.size())
     throw std::logic_error("a snapshot with " + std::to_string(s.layers.size()) +

@@ -40,7 +40,7 @@ class SfReader {
   }
 }
 
-const SF_ROBOT_FIELDS = 7;  // x, y, heading_rad, state, flags (1 carrying, 2 target, 4 same target), tx, ty
+const SF_ROBOT_FIELDS = 7;  // x, y, heading_rad, state, flags (1 carrying, 2 target, 4 same target, 8 failed), tx, ty
 const SF_CHECKPOINT_EVERY = 32;
 // Layer kinds (core/layers.h), by their byte in the header.
 const SF_LAYER_KINDS = ["points", "waypoints", "circles", "heatmap"];

@@ -191,6 +191,16 @@ function sfDrawRobots(ctx, v, f, st) {
       ctx.fillStyle = st.colors.carry;
       ctx.fill();
     }
+    if (b.flags & 8) {  // failed: a cross over the body (docs/failures.md)
+      ctx.strokeStyle = "#000000";
+      ctx.lineWidth = Math.max(1, r * 0.3);
+      ctx.beginPath();
+      ctx.moveTo(px - r, py - r);
+      ctx.lineTo(px + r, py + r);
+      ctx.moveTo(px + r, py - r);
+      ctx.lineTo(px - r, py + r);
+      ctx.stroke();
+    }
   });
 }
 

@@ -140,7 +140,7 @@ function sfShowError(e) {
     if (!b) { $("selection").textContent = "click a robot"; return; }
     const name = scene.state_names[b.state] || `state ${b.state}`;
     const target = b.flags & 2 ? `target (${b.tx.toFixed(2)}, ${b.ty.toFixed(2)}) m` : "no target";
-    $("selection").textContent = `robot ${view.selected}: ${name}${b.flags & 1 ? ", carrying" : ""}; ` +
+    $("selection").textContent = `robot ${view.selected}: ${name}${b.flags & 1 ? ", carrying" : ""}${b.flags & 8 ? ", failed" : ""}; ` +
       `at (${b.x.toFixed(2)}, ${b.y.toFixed(2)}) m; ${target}`;
   }
 
