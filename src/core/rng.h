@@ -38,6 +38,7 @@ enum class StreamPurpose : std::uint64_t {
   kMotionError = 8,        ///< noise.drive/turn_error_sigma, wheel_slip_sigma (index = robot id)
   kProximityNoise = 9,     ///< noise.proximity_sigma, proximity_miss_probability (robot id)
   kDetectionNoise = 10,    ///< noise.detection_miss_probability (index = robot id)
+  kFailure = 11,  ///< robot failure times (index = robot id; the schedule: world/failures.h)
 };
 
 __extension__ typedef unsigned __int128 Uint128;  // GCC/Clang extension, for Lemire's method
