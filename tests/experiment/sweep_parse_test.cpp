@@ -259,12 +259,12 @@ cells = [
   ASSERT_EQ(spec.axes.size(), 3u);
   EXPECT_EQ(spec.cell_count(), 6);
   EXPECT_EQ(spec.run_count(), 12);
-  const std::string expected[] = {"arena.size_m=7, swarm.robots=8, swarm.algorithm=cpfa",
-                                  "arena.size_m=7, swarm.robots=8, swarm.algorithm=arpc",
-                                  "arena.size_m=10, swarm.robots=16, swarm.algorithm=cpfa",
-                                  "arena.size_m=10, swarm.robots=16, swarm.algorithm=arpc",
-                                  "arena.size_m=14, swarm.robots=32, swarm.algorithm=cpfa",
-                                  "arena.size_m=14, swarm.robots=32, swarm.algorithm=arpc"};
+  const std::string expected[] = {"arena.size_m=7.0, swarm.robots=8, swarm.algorithm=cpfa",
+                                  "arena.size_m=7.0, swarm.robots=8, swarm.algorithm=arpc",
+                                  "arena.size_m=10.0, swarm.robots=16, swarm.algorithm=cpfa",
+                                  "arena.size_m=10.0, swarm.robots=16, swarm.algorithm=arpc",
+                                  "arena.size_m=14.0, swarm.robots=32, swarm.algorithm=cpfa",
+                                  "arena.size_m=14.0, swarm.robots=32, swarm.algorithm=arpc"};
   for (std::int64_t cell = 0; cell < 6; ++cell)
     EXPECT_EQ(describe_cell(spec, cell), expected[cell]);
   const SimConfig last = cell_config(spec, 5);
@@ -274,7 +274,7 @@ cells = [
   EXPECT_EQ(run_seed(spec, 2, 1), run_seed(spec, 3, 1));
   EXPECT_NE(run_seed(spec, 0, 1), run_seed(spec, 2, 1));
   EXPECT_EQ(axes_json(spec),
-            "{\"arena.size_m\": [7, 10, 14], \"swarm.robots\": [8, 16, 32], "
+            "{\"arena.size_m\": [7.0, 10.0, 14.0], \"swarm.robots\": [8, 16, 32], "
             "\"swarm.algorithm\": [\"cpfa\", \"arpc\"]}");
 
   // The same values crossed are another sweep (9 x 2 cells), hashed apart.
