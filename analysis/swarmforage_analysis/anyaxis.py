@@ -2,8 +2,9 @@
 
 Measures (per finished run): the completion time (last delivery), the paper's time to collect
 100 %, the last pickup, the 10 %, ..., 90 % pickup milestones, and every numeric telemetry value
-in the runs' `extras` JSON. Times a run did not reach are censored at its sim_time_s (counted in
-the tables).
+in the runs' `extras` JSON. Times a run did not reach are censored at the time limit,
+run.max_time_s (or its sim_time_s if later), counted in the tables: a run that ended early
+because every robot had failed (failures.*) would never have reached them.
 
 - Numeric axis (swarm.robots, arena.size_m, resources.count, any numeric cpfa.* key...): the
   mean (or median, --center) of each measure per axis value with its 95 % confidence band, one
@@ -70,11 +71,13 @@ def telemetry_keys(done):
 
 
 def run_measures(data, done, design):
-    """(frame of measures, index = done.index; list of Measure). Censored times are at
-    sim_time_s; a column '<measure>__censored' marks them."""
+    """(frame of measures, index = done.index; list of Measure). Censored times are at the
+    time limit; a column '<measure>__censored' marks them."""
     frame = pd.DataFrame(index=done.index)
     measures = []
     sim_time = done["sim_time_s"].astype(float)
+    if "run.max_time_s" in done.columns:  # a run whose robots all failed ends before the limit
+        sim_time = np.maximum(sim_time, done["run.max_time_s"].astype(float))
 
     def add_time(column, label, group, reached):
         frame[column] = reached.fillna(sim_time)
@@ -234,7 +237,7 @@ def numeric_axis_section(data, done, design, measures_frame, measures, x_column,
             save_figure(fig, out_dir, stem, tight=False)
             censored = int(sum(measures_frame.loc[group.index, m.censored].sum()
                                for m in chosen if m.censored))
-            note = (f" {censored} time(s) not reached are counted at the run's sim_time_s "
+            note = (f" {censored} time(s) not reached are counted at the time limit "
                     "(censored; n_censored in the table)." if censored else "")
             section.add(Figure(stem, _figure_caption(title, x_column, line_column, center, facet,
                                                      len(group), note)))
